@@ -1,0 +1,52 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+\*---------------------------------------------------------------------------*/
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+template<class Predicate>
+Foam::scalar Foam::bpm::getChecked
+(
+    const dictionary& dict,
+    const word& keyword,
+    const Predicate& valid,
+    const char* expected
+)
+{
+    const scalar value = dict.get<scalar>(keyword);
+
+    if (!valid(value))
+    {
+        invalidEntry(dict, keyword, value, expected);
+    }
+
+    return value;
+}
+
+
+template<class Predicate>
+Foam::scalar Foam::bpm::getCheckedOrDefault
+(
+    const dictionary& dict,
+    const word& keyword,
+    const scalar deflt,
+    const Predicate& valid,
+    const char* expected
+)
+{
+    const scalar value = dict.getOrDefault<scalar>(keyword, deflt);
+
+    if (!valid(value))
+    {
+        invalidEntry(dict, keyword, value, expected);
+    }
+
+    return value;
+}
+
+
+// ************************************************************************* //

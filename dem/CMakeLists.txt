@@ -1,0 +1,43 @@
+# libdem: the bonded-particle DEM library of bpmFoam (no OpenFOAM).
+#   cmake -S dem -B build/dem && cmake --build build/dem && ctest --test-dir build/dem
+cmake_minimum_required(VERSION 3.16)
+project(bpmFoamDem VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+option(BPMFOAM_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+option(BPMFOAM_TESTS "Build the Catch2 tests" ON)
+
+add_library(dem SHARED
+    src/dem/World.cpp
+    src/dem/Packing.cpp
+    src/dem/neighbour/NeighbourSearch.cpp
+)
+target_include_directories(dem PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
+target_compile_options(dem PRIVATE -Wall -Wextra -Wno-unused-parameter)
+if(BPMFOAM_NATIVE)
+    target_compile_options(dem PRIVATE -march=native)
+endif()
+set_target_properties(dem PROPERTIES
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+add_executable(bpmDemBench ${CMAKE_CURRENT_SOURCE_DIR}/../bench/bpmDemBench.cpp)
+target_link_libraries(bpmDemBench PRIVATE dem)
+set_target_properties(bpmDemBench PROPERTIES
+    RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+install(TARGETS dem LIBRARY DESTINATION lib)
+install(TARGETS bpmDemBench RUNTIME DESTINATION bin)
+
+if(BPMFOAM_TESTS)
+    enable_testing()
+    add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../tests/dem
+                     ${CMAKE_BINARY_DIR}/tests)
+endif()

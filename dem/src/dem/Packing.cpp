@@ -1,0 +1,161 @@
+#include "dem/Packing.hpp"
+#include "dem/Random.hpp"
+#include "dem/World.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace dem
+{
+
+namespace
+{
+constexpr double pi = 3.14159265358979323846;
+inline double sphereVolume(double r) { return 4.0/3.0*pi*r*r*r; }
+}
+
+
+Packing packBox(const PackingParameters& params)
+{
+    if (!(params.rMin > 0) || params.rMax < params.rMin)
+    {
+        throw std::invalid_argument("dem::packBox: need 0 < rMin <= rMax");
+    }
+    if (!(params.porosity > 0) || !(params.porosity < 1))
+    {
+        throw std::invalid_argument("dem::packBox: porosity must be in (0, 1)");
+    }
+
+    Random rng(params.seed);
+    Packing pk;
+    pk.lo = params.lo;
+    pk.hi = params.hi;
+
+    // Radii, uniform in [rMin, rMax]
+    double vp = 0.0;
+    const Vec3 span0 = params.hi - params.lo;
+    const bool sizeToFit = params.nParticles > 0
+        && !(span0.x > 0 && span0.y > 0 && span0.z > 0);
+    if (params.nParticles > 0)
+    {
+        for (std::size_t k = 0; k < params.nParticles; ++k)
+        {
+            const double r = rng.uniform(params.rMin, params.rMax);
+            pk.radius.push_back(r);
+            vp += sphereVolume(r);
+        }
+        if (sizeToFit)
+        {
+            const double L = std::cbrt(vp/(1.0 - params.porosity));
+            pk.hi = pk.lo + Vec3{L, L, L};
+        }
+    }
+    else
+    {
+        if (!(span0.x > 0 && span0.y > 0 && span0.z > 0))
+        {
+            throw std::invalid_argument("dem::packBox: empty box");
+        }
+        const double target = (1.0 - params.porosity)*span0.x*span0.y*span0.z;
+        for (;;)
+        {
+            const double r = rng.uniform(params.rMin, params.rMax);
+            if (vp + sphereVolume(r) > target)
+            {
+                break;
+            }
+            pk.radius.push_back(r);
+            vp += sphereVolume(r);
+        }
+    }
+    const Vec3 span = pk.hi - pk.lo;
+    if (2.0*params.rMax >= std::min(span.x, std::min(span.y, span.z)))
+    {
+        throw std::invalid_argument("dem::packBox: box smaller than a particle");
+    }
+
+    // Random centres, then growth from half size in stages. Density is
+    // scaled as 1/R^2 while packing (m ~ R, k ~ R) so that every particle
+    // relaxes at the same rate whatever the radius ratio.
+    const std::size_t n = pk.radius.size();
+    ContactParameters contact;
+    contact.modulus = params.modulus;
+    contact.friction = 0.0;
+    BondParameters bond;
+    IntegrationParameters integ;
+    integ.damping = 0.7;
+    integ.safety = 0.5;
+    World world(contact, bond, integ, params.seed);
+
+    const double s0 = 0.5;
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        const double r = pk.radius[k];
+        const double rs = s0*r;
+        const Vec3 x
+        {
+            rng.uniform(pk.lo.x + rs, pk.hi.x - rs),
+            rng.uniform(pk.lo.y + rs, pk.hi.y - rs),
+            rng.uniform(pk.lo.z + rs, pk.hi.z - rs)
+        };
+        const double rho = params.density*(params.rMin/r)*(params.rMin/r);
+        world.addParticle(x, rs, rho);
+    }
+    addPacking(world, Packing{{}, {}, pk.lo, pk.hi, 0.0}, 1.0, 0.0);
+
+    const int nStage = 6;
+    for (int stage = 1; stage <= nStage + 2; ++stage)
+    {
+        const double s = std::min(1.0, s0 + (1.0 - s0)*double(stage)/nStage);
+        Particles& P = world.particles();
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            // radius by persistent id (indices are re-sorted)
+            world.setRadius(std::int32_t(i), s*pk.radius[std::size_t(P.id[i])]);
+        }
+        world.run(std::uint64_t(params.relaxSteps));
+    }
+
+    const Particles& P = world.particles();
+    pk.x.assign(n, Vec3{0, 0, 0});
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        pk.x[std::size_t(P.id[i])] = P.x[i];
+    }
+    pk.porosity = 1.0 - vp/(span.x*span.y*span.z);
+    return pk;
+}
+
+
+void addPacking
+(
+    World& world, const Packing& packing, double density, double wallFriction
+)
+{
+    for (std::size_t k = 0; k < packing.x.size(); ++k)
+    {
+        world.addParticle(packing.x[k], packing.radius[k], density);
+    }
+    const std::int32_t base = std::int32_t(world.walls().size());
+    const Vec3 lo = packing.lo, hi = packing.hi;
+    const Vec3 normals[6] =
+    {
+        {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}
+    };
+    for (int k = 0; k < 6; ++k)
+    {
+        Wall W;
+        W.point = (k % 2 == 0) ? lo : hi;
+        W.normal = normals[k];
+        W.friction = wallFriction;
+        const int axis = k/2;
+        const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+        W.spanA[0] = base + 2*a;
+        W.spanA[1] = base + 2*a + 1;
+        W.spanB[0] = base + 2*b;
+        W.spanB[1] = base + 2*b + 1;
+        world.addWall(W);
+    }
+}
+
+} // namespace dem

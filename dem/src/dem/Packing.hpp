@@ -1,0 +1,54 @@
+// Packing: a dense random packing of spheres in a box by radius expansion
+// (PFC's usual genesis: random placement at reduced radii, then stepwise
+// growth to full size with damped, frictionless relaxation between walls).
+//
+// Used by the benchmark and the tests to obtain a dense, polydisperse box
+// (porosity ~0.4); the full sample genesis (borehole, floating-particle
+// elimination, reports) builds on it.
+#pragma once
+
+#include "dem/Parameters.hpp"
+#include "dem/Vec3.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace dem
+{
+
+class World;
+
+struct PackingParameters
+{
+    Vec3 lo{0, 0, 0};            //!< box corner [m]
+    Vec3 hi{0, 0, 0};            //!< opposite corner [m]; with nParticles > 0
+                                 //   and hi == lo a cube is sized to fit
+    std::size_t nParticles = 0;  //!< 0: fill the box to the porosity
+    double rMin = 0.5e-3;        //!< smallest radius [m]
+    double rMax = 1.0e-3;        //!< largest radius [m]
+    double porosity = 0.4;       //!< target porosity [-]
+    double density = 2600.0;     //!< particle density [kg/m^3]
+    double modulus = 1.0e8;      //!< contact modulus used while packing [Pa]
+    std::uint64_t seed = 1;
+    int relaxSteps = 400;        //!< steps per growth stage
+};
+
+struct Packing
+{
+    std::vector<Vec3> x;
+    std::vector<double> radius;
+    Vec3 lo, hi;                 //!< final box
+    double porosity;             //!< achieved, particle volume / box volume
+};
+
+//- Radii uniformly distributed in [rMin, rMax], then the box packing
+Packing packBox(const PackingParameters& params);
+
+//- Add the packing's particles and its six box walls to a world
+void addPacking
+(
+    World& world, const Packing& packing, double density,
+    double wallFriction = 0.0
+);
+
+} // namespace dem

@@ -1,0 +1,96 @@
+// Parameters: the plain structs through which every caller (the OpenFOAM
+// solver, utilities, tests, the benchmark) configures libdem. libdem never
+// parses files; the OpenFOAM side reads dictionaries and fills these.
+//
+// SI units throughout: m, kg, s, N, Pa.
+#pragma once
+
+#include "dem/Vec3.hpp"
+
+#include <cstdint>
+
+namespace dem
+{
+
+//- Linear contact model (particle-particle and particle-wall), SPEC 2.
+struct ContactParameters
+{
+    //- How kn, ks are obtained for a contact
+    enum class Stiffness
+    {
+        modulus,   //!< kn = 2 R~ Ec, R~ = (RA + RB)/2   (paper Eq 2, 3)
+        series     //!< kn = knA knB/(knA + knB) from per-particle values (Eq 4, 5)
+    };
+
+    Stiffness stiffness = Stiffness::modulus;
+
+    //- Contact effective modulus Ec [Pa] (modulus mode)
+    double modulus = 1.0e9;
+
+    //- Normal-to-shear stiffness ratio kn/ks [-] (modulus mode)
+    double stiffnessRatio = 1.0;
+
+    //- Particle-particle Coulomb friction coefficient mu [-]
+    double friction = 0.5;
+};
+
+//- Parallel bond (Potyondy & Cundall 2004, doi:10.1016/j.ijrmms.2004.09.011)
+struct BondParameters
+{
+    //- Bond modulus Eb [Pa]: kn_b = Eb/(2 R~) [Pa/m]            (Eq 6)
+    double modulus = 1.0e9;
+
+    //- kn_b/ks_b [-]
+    double stiffnessRatio = 1.0;
+
+    //- Bond radius multiplier lambda: Rb = lambda min(RA, RB) [-]
+    double radiusMultiplier = 1.0;
+
+    //- Tensile strength sigma_c: mean and standard deviation [Pa]
+    double tensileStrength = 1.0e7;
+    double tensileStrengthStd = 0.0;
+
+    //- Cohesion c of the shear strength tau_c = c + sigma tan(phi) [Pa]
+    double cohesion = 1.0e7;
+    double cohesionStd = 0.0;
+
+    //- Friction angle phi of the shear strength [rad] (paper: 0)
+    double frictionAngle = 0.0;
+
+    //- Pairs whose surface gap is at most this are bonded at genesis [m]
+    double gapTolerance = 0.0;
+};
+
+//- Time integration (central difference / leapfrog, as PFC)
+struct IntegrationParameters
+{
+    //- Local non-viscous damping alpha [-]: 0.7 quasi-static, 0 dynamic
+    double damping = 0.7;
+
+    //- Fraction of the critical time step used [-]
+    double safety = 0.8;
+
+    //- A fixed time step [s]; 0: automatic from the stiffest contact/bond
+    double timeStep = 0.0;
+
+    //- Verlet skin [m]; 0: half the smallest radius
+    double skin = 0.0;
+
+    //- Body acceleration (gravity) [m/s^2], off by default
+    Vec3 gravity{0.0, 0.0, 0.0};
+
+    //- Re-sort particles along a space-filling curve every this many
+    //  neighbour-list rebuilds (0: only at initialisation)
+    int sortInterval = 20;
+};
+
+//- Degrees of freedom a particle keeps fixed (bit mask)
+enum Fixity : std::uint8_t
+{
+    free = 0,
+    fixVelocity = 1,   //!< v is held at its current value
+    fixSpin = 2,       //!< w is held at its current value
+    fixAll = 3
+};
+
+} // namespace dem

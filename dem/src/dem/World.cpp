@@ -1,0 +1,990 @@
+#include "dem/World.hpp"
+#include "dem/models/LinearContact.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+namespace dem
+{
+
+namespace
+{
+constexpr double pi = 3.14159265358979323846;
+
+inline std::uint64_t pairKey(std::int32_t i, std::int32_t j)
+{
+    return (std::uint64_t(std::uint32_t(i)) << 32) | std::uint32_t(j);
+}
+
+inline double sgn(double a) { return double((a > 0) - (a < 0)); }
+
+//- Spread the low 21 bits of v to every third bit (Morton code)
+inline std::uint64_t spreadBits(std::uint64_t v)
+{
+    v &= 0x1fffffULL;
+    v = (v | v << 32) & 0x1f00000000ffffULL;
+    v = (v | v << 16) & 0x1f0000ff0000ffULL;
+    v = (v | v << 8) & 0x100f00f00f00f00fULL;
+    v = (v | v << 4) & 0x10c30c30c30c30c3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+}
+
+template<class T>
+void permute(std::vector<T>& a, const std::vector<std::int32_t>& order)
+{
+    std::vector<T> b(a.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+        b[k] = a[order[k]];
+    }
+    a.swap(b);
+}
+
+double drawStrength(Random& rng, double mean, double sd)
+{
+    if (sd <= 0.0)
+    {
+        return mean;
+    }
+    // Truncated normal: redraw non-positive values
+    for (;;)
+    {
+        const double s = mean + sd*rng.normal();
+        if (s > 0.0)
+        {
+            return s;
+        }
+    }
+}
+
+} // namespace
+
+
+World::World
+(
+    const ContactParameters& contact,
+    const BondParameters& bond,
+    const IntegrationParameters& integration,
+    std::uint64_t seed
+)
+:
+    contact_(contact),
+    bond_(bond),
+    integration_(integration),
+    random_(seed)
+{
+    if (!(contact_.modulus > 0) || !(contact_.stiffnessRatio > 0))
+    {
+        throw std::invalid_argument("dem::World: contact modulus and kn/ks must be > 0");
+    }
+    if (!(bond_.modulus > 0) || !(bond_.stiffnessRatio > 0)
+     || !(bond_.radiusMultiplier > 0))
+    {
+        throw std::invalid_argument("dem::World: bond modulus, kn/ks and lambda must be > 0");
+    }
+    if (integration_.damping < 0 || integration_.damping >= 1)
+    {
+        throw std::invalid_argument("dem::World: damping must be in [0, 1)");
+    }
+}
+
+
+std::int32_t World::addParticle
+(
+    const Vec3& x, double radius, double density, const Vec3& v,
+    std::uint8_t fixity
+)
+{
+    if (!(radius > 0) || !(density > 0))
+    {
+        throw std::invalid_argument("dem::World::addParticle: radius and density must be > 0");
+    }
+    const double mass = 4.0/3.0*pi*radius*radius*radius*density;
+    p_.x.push_back(x);
+    p_.v.push_back(v);
+    p_.w.push_back({0, 0, 0});
+    p_.f.push_back({0, 0, 0});
+    p_.m.push_back({0, 0, 0});
+    p_.fluidForce.push_back({0, 0, 0});
+    p_.fluidMoment.push_back({0, 0, 0});
+    p_.radius.push_back(radius);
+    p_.mass.push_back(mass);
+    p_.invMass.push_back(1.0/mass);
+    p_.invInertia.push_back(1.0/(0.4*mass*radius*radius));
+    // Default per-particle stiffness reproduces modulus mode for equal spheres
+    p_.kn.push_back(4.0*radius*contact_.modulus);
+    p_.ks.push_back(4.0*radius*contact_.modulus/contact_.stiffnessRatio);
+    p_.fixity.push_back(fixity);
+    p_.symmetry.push_back(0);
+    p_.id.push_back(nextId_++);
+    valid_ = false;
+    sorted_ = false;
+    return std::int32_t(p_.size() - 1);
+}
+
+
+void World::setParticleStiffness(std::int32_t i, double kn, double ks)
+{
+    p_.kn[i] = kn;
+    p_.ks[i] = ks;
+    valid_ = false;
+}
+
+
+void World::setRadius(std::int32_t i, double radius)
+{
+    const double density = p_.mass[i]/(4.0/3.0*pi*std::pow(p_.radius[i], 3));
+    const double mass = 4.0/3.0*pi*radius*radius*radius*density;
+    p_.radius[i] = radius;
+    p_.mass[i] = mass;
+    p_.invMass[i] = 1.0/mass;
+    p_.invInertia[i] = 1.0/(0.4*mass*radius*radius);
+    valid_ = false;
+}
+
+
+std::int32_t World::addWall(const Wall& wall)
+{
+    Wall w = wall;
+    const double len = norm(w.normal);
+    if (!(len > 0))
+    {
+        throw std::invalid_argument("dem::World::addWall: zero normal");
+    }
+    w.normal *= 1.0/len;
+    walls_.push_back(w);
+    valid_ = false;
+    return std::int32_t(walls_.size() - 1);
+}
+
+
+void World::addSymmetryPlane(const SymmetryPlane& plane)
+{
+    if (symmetryPlanes_.size() >= 8)
+    {
+        throw std::invalid_argument("dem::World: at most 8 symmetry planes");
+    }
+    SymmetryPlane s = plane;
+    s.normal *= 1.0/norm(s.normal);
+    symmetryPlanes_.push_back(s);
+    valid_ = false;
+}
+
+
+std::size_t World::bondContacts()
+{
+    if (!valid_)
+    {
+        initialise();
+    }
+    const double tol = std::max(0.0, bond_.gapTolerance);
+    std::vector<std::uint64_t> keys;
+    // Search with a cutoff just beyond the tolerance, then test exactly
+    double rMin = *std::min_element(p_.radius.begin(), p_.radius.end());
+    search_.build(p_.x, p_.radius, tol + 1e-9*rMin, keys);
+
+    std::vector<models::Bond> made;
+    const double tanPhi = std::tan(bond_.frictionAngle);
+    auto existing = bonds_.begin();
+    for (const std::uint64_t key : keys)
+    {
+        const auto i = std::int32_t(key >> 32);
+        const auto j = std::int32_t(key & 0xffffffffULL);
+        const double gap = norm(p_.x[j] - p_.x[i]) - p_.radius[i] - p_.radius[j];
+        if (gap > tol)
+        {
+            continue;
+        }
+        while (existing != bonds_.end() && pairKey(existing->i, existing->j) < key)
+        {
+            ++existing;
+        }
+        if
+        (
+            existing != bonds_.end() && existing->alive
+         && pairKey(existing->i, existing->j) == key
+        )
+        {
+            continue;
+        }
+        models::Bond b{};
+        b.i = i;
+        b.j = j;
+        models::initialiseBond
+        (
+            b, p_.radius[i], p_.radius[j], bond_.radiusMultiplier,
+            bond_.modulus, bond_.stiffnessRatio
+        );
+        b.sigmaC = drawStrength(random_, bond_.tensileStrength, bond_.tensileStrengthStd);
+        b.cohesion = drawStrength(random_, bond_.cohesion, bond_.cohesionStd);
+        b.tanPhi = tanPhi;
+        made.push_back(b);
+    }
+    bonds_.insert(bonds_.end(), made.begin(), made.end());
+    std::stable_sort
+    (
+        bonds_.begin(), bonds_.end(),
+        [](const models::Bond& a, const models::Bond& b)
+        {
+            return pairKey(a.i, a.j) < pairKey(b.i, b.j);
+        }
+    );
+    nBonds_ += made.size();
+    valid_ = false;
+    return made.size();
+}
+
+
+bool World::addBond(std::int32_t i, std::int32_t j)
+{
+    if (i == j)
+    {
+        return false;
+    }
+    if (i > j)
+    {
+        std::swap(i, j);
+    }
+    const std::uint64_t key = pairKey(i, j);
+    auto it = std::lower_bound
+    (
+        bonds_.begin(), bonds_.end(), key,
+        [](const models::Bond& b, std::uint64_t k) { return pairKey(b.i, b.j) < k; }
+    );
+    if (it != bonds_.end() && pairKey(it->i, it->j) == key && it->alive)
+    {
+        return false;
+    }
+    models::Bond b{};
+    b.i = i;
+    b.j = j;
+    models::initialiseBond
+    (
+        b, p_.radius[i], p_.radius[j], bond_.radiusMultiplier,
+        bond_.modulus, bond_.stiffnessRatio
+    );
+    b.sigmaC = drawStrength(random_, bond_.tensileStrength, bond_.tensileStrengthStd);
+    b.cohesion = drawStrength(random_, bond_.cohesion, bond_.cohesionStd);
+    b.tanPhi = std::tan(bond_.frictionAngle);
+    bonds_.insert(it, b);
+    ++nBonds_;
+    valid_ = false;
+    return true;
+}
+
+
+void World::deleteBond(std::size_t b)
+{
+    models::Bond& bond = bonds_.at(b);
+    if (!bond.alive)
+    {
+        return;
+    }
+    bond.alive = 0;
+    --nBonds_;
+    const std::uint64_t key = pairKey(bond.i, bond.j);
+    auto it = std::lower_bound
+    (
+        pairs_.begin(), pairs_.end(), key,
+        [](const Pair& p, std::uint64_t k) { return pairKey(p.i, p.j) < k; }
+    );
+    if (it != pairs_.end() && pairKey(it->i, it->j) == key)
+    {
+        it->bond = -1;
+    }
+}
+
+
+void World::initialise()
+{
+    rebuild();
+    // Forces of the current configuration, without increments: history
+    // (shear forces, bond loads) is kept, nothing is advanced
+    computeForces(0.0);
+    wallForces(0.0);
+    updateWallMotion();
+    valid_ = true;
+}
+
+
+void World::compactBonds()
+{
+    bonds_.erase
+    (
+        std::remove_if
+        (
+            bonds_.begin(), bonds_.end(),
+            [](const models::Bond& b) { return !b.alive; }
+        ),
+        bonds_.end()
+    );
+}
+
+
+void World::reorder()
+{
+    const std::size_t n = p_.size();
+    if (n == 0)
+    {
+        sorted_ = true;
+        return;
+    }
+    Vec3 lo = p_.x[0];
+    double rSum = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        lo.x = std::min(lo.x, p_.x[i].x);
+        lo.y = std::min(lo.y, p_.x[i].y);
+        lo.z = std::min(lo.z, p_.x[i].z);
+        rSum += p_.radius[i];
+    }
+    const double ih = 1.0/(2.0*rSum/double(n));
+    std::vector<std::uint64_t> code(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Vec3 c = (p_.x[i] - lo)*ih;
+        code[i] = spreadBits(std::uint64_t(c.x))
+                | spreadBits(std::uint64_t(c.y)) << 1
+                | spreadBits(std::uint64_t(c.z)) << 2;
+    }
+    std::vector<std::int32_t> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort
+    (
+        order.begin(), order.end(),
+        [&](std::int32_t a, std::int32_t b) { return code[a] < code[b]; }
+    );
+    std::vector<std::int32_t> newIndex(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        newIndex[order[k]] = std::int32_t(k);
+    }
+
+    permute(p_.x, order);
+    permute(p_.v, order);
+    permute(p_.w, order);
+    permute(p_.f, order);
+    permute(p_.m, order);
+    permute(p_.fluidForce, order);
+    permute(p_.fluidMoment, order);
+    permute(p_.radius, order);
+    permute(p_.mass, order);
+    permute(p_.invMass, order);
+    permute(p_.invInertia, order);
+    permute(p_.kn, order);
+    permute(p_.ks, order);
+    permute(p_.fixity, order);
+    permute(p_.symmetry, order);
+    permute(p_.id, order);
+
+    // Remap interactions; swapping A and B reverses the normal, so the
+    // stored shear force and bending moment (acting on B) change sign
+    for (models::Bond& b : bonds_)
+    {
+        b.i = newIndex[b.i];
+        b.j = newIndex[b.j];
+        if (b.i > b.j)
+        {
+            std::swap(b.i, b.j);
+            b.fs = -b.fs;
+            b.ms = -b.ms;
+        }
+    }
+    std::sort
+    (
+        bonds_.begin(), bonds_.end(),
+        [](const models::Bond& a, const models::Bond& b)
+        {
+            return pairKey(a.i, a.j) < pairKey(b.i, b.j);
+        }
+    );
+    for (Pair& c : pairs_)
+    {
+        c.i = newIndex[c.i];
+        c.j = newIndex[c.j];
+        if (c.i > c.j)
+        {
+            std::swap(c.i, c.j);
+            c.fs = -c.fs;
+        }
+    }
+    std::sort
+    (
+        pairs_.begin(), pairs_.end(),
+        [](const Pair& a, const Pair& b)
+        {
+            return pairKey(a.i, a.j) < pairKey(b.i, b.j);
+        }
+    );
+    for (WallPair& c : wallPairs_)
+    {
+        c.p = newIndex[c.p];
+    }
+    std::sort
+    (
+        wallPairs_.begin(), wallPairs_.end(),
+        [](const WallPair& a, const WallPair& b)
+        {
+            return a.p != b.p ? a.p < b.p : a.wall < b.wall;
+        }
+    );
+    sorted_ = true;
+}
+
+
+void World::rebuild()
+{
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::size_t n = p_.size();
+
+    compactBonds();
+    if
+    (
+        !sorted_
+     || (integration_.sortInterval > 0 && stats_.rebuilds > 0
+      && stats_.rebuilds % std::uint64_t(integration_.sortInterval) == 0)
+    )
+    {
+        reorder();
+    }
+
+    double rMin = n ? p_.radius[0] : 1.0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        rMin = std::min(rMin, p_.radius[i]);
+    }
+    skin_ = integration_.skin > 0 ? integration_.skin : 0.5*rMin;
+
+    search_.build(p_.x, p_.radius, skin_, keys_);
+
+    // Merge: candidates U bonded pairs, carrying shear history over
+    scratchPairs_.clear();
+    scratchPairs_.reserve(keys_.size() + bonds_.size()/8 + 16);
+    std::size_t a = 0, b = 0, o = 0;
+    const std::size_t nk = keys_.size(), nb = bonds_.size(), no = pairs_.size();
+    while (a < nk || b < nb)
+    {
+        const std::uint64_t ka = a < nk ? keys_[a] : ~0ULL;
+        const std::uint64_t kb = b < nb ? pairKey(bonds_[b].i, bonds_[b].j) : ~0ULL;
+        const std::uint64_t k = std::min(ka, kb);
+        Pair c;
+        c.i = std::int32_t(k >> 32);
+        c.j = std::int32_t(k & 0xffffffffULL);
+        c.bond = -1;
+        c.pad_ = 0;
+        c.fs = {0, 0, 0};
+        if (kb == k)
+        {
+            c.bond = std::int32_t(b);
+            ++b;
+        }
+        if (ka == k)
+        {
+            ++a;
+        }
+        while (o < no && pairKey(pairs_[o].i, pairs_[o].j) < k)
+        {
+            ++o;
+        }
+        if (o < no && pairKey(pairs_[o].i, pairs_[o].j) == k)
+        {
+            c.fs = pairs_[o].fs;
+        }
+        scratchPairs_.push_back(c);
+    }
+    pairs_.swap(scratchPairs_);
+
+    // Wall candidates, ordered by (particle, wall)
+    std::vector<WallPair> wp;
+    wp.reserve(wallPairs_.size() + 16);
+    std::size_t ow = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        for (std::size_t k = 0; k < walls_.size(); ++k)
+        {
+            const Wall& W = walls_[k];
+            const double dist = dot(p_.x[i] - W.point, W.normal);
+            if (dist < p_.radius[i] + skin_)
+            {
+                WallPair c{std::int32_t(i), std::int32_t(k), {0, 0, 0}};
+                while
+                (
+                    ow < wallPairs_.size()
+                 && (wallPairs_[ow].p < c.p
+                  || (wallPairs_[ow].p == c.p && wallPairs_[ow].wall < c.wall))
+                )
+                {
+                    ++ow;
+                }
+                if
+                (
+                    ow < wallPairs_.size() && wallPairs_[ow].p == c.p
+                 && wallPairs_[ow].wall == c.wall
+                )
+                {
+                    c.fs = wallPairs_[ow].fs;
+                }
+                wp.push_back(c);
+            }
+        }
+    }
+    wallPairs_.swap(wp);
+
+    // Symmetry-plane contacts
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        std::uint8_t bits = 0;
+        for (std::size_t k = 0; k < symmetryPlanes_.size(); ++k)
+        {
+            const SymmetryPlane& s = symmetryPlanes_[k];
+            if (std::abs(dot(p_.x[i] - s.point, s.normal)) < p_.radius[i])
+            {
+                bits |= std::uint8_t(1u << k);
+            }
+        }
+        p_.symmetry[i] = bits;
+    }
+
+    x0_ = p_.x;
+    wallPoint0_.resize(walls_.size());
+    for (std::size_t k = 0; k < walls_.size(); ++k)
+    {
+        wallPoint0_[k] = walls_[k].point;
+    }
+    maxDisplacement2_ = 0.0;
+    wallDisplacement_ = 0.0;
+
+    computeTimeStep();
+
+    ++stats_.rebuilds;
+    stats_.neighbourSeconds += std::chrono::duration<double>
+    (
+        std::chrono::steady_clock::now() - t0
+    ).count();
+}
+
+
+void World::computeTimeStep()
+{
+    if (integration_.timeStep > 0)
+    {
+        dt_ = integration_.timeStep;
+        return;
+    }
+    const std::size_t n = p_.size();
+    const bool series = contact_.stiffness == ContactParameters::Stiffness::series;
+    std::vector<double> kt(n, 0.0), kr(n, 0.0);
+    for (const Pair& c : pairs_)
+    {
+        const double Ri = p_.radius[c.i], Rj = p_.radius[c.j];
+        double kn, ks;
+        if (series)
+        {
+            kn = models::seriesStiffness(p_.kn[c.i], p_.kn[c.j]);
+            ks = models::seriesStiffness(p_.ks[c.i], p_.ks[c.j]);
+        }
+        else
+        {
+            kn = models::contactNormalStiffness(Ri, Rj, contact_.modulus);
+            ks = kn/contact_.stiffnessRatio;
+        }
+        double ti = kn, tj = kn;
+        double ri = ks*Ri*Ri, rj = ks*Rj*Rj;
+        if (c.bond >= 0)
+        {
+            const models::Bond& b = bonds_[c.bond];
+            ti += b.knA + b.ksA;
+            tj += b.knA + b.ksA;
+            ri += b.ksA*Ri*Ri + b.knI + b.ksJ;
+            rj += b.ksA*Rj*Rj + b.knI + b.ksJ;
+        }
+        kt[c.i] += ti;
+        kt[c.j] += tj;
+        kr[c.i] += ri;
+        kr[c.j] += rj;
+    }
+    for (const WallPair& c : wallPairs_)
+    {
+        const double R = p_.radius[c.p];
+        const double kn = series
+            ? p_.kn[c.p] : models::contactNormalStiffness(R, R, contact_.modulus);
+        const double ks = series ? p_.ks[c.p] : kn/contact_.stiffnessRatio;
+        kt[c.p] += kn;
+        kr[c.p] += ks*R*R;
+    }
+    double dtMin = std::numeric_limits<double>::max();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double R = p_.radius[i];
+        // A free particle may meet a neighbour next step: assume one contact
+        const double kSelf = series
+            ? 0.5*p_.kn[i] : models::contactNormalStiffness(R, R, contact_.modulus);
+        const double ksSelf = series ? 0.5*p_.ks[i] : kSelf/contact_.stiffnessRatio;
+        if (!(p_.fixity[i] & Fixity::fixVelocity))
+        {
+            dtMin = std::min(dtMin, std::sqrt(p_.mass[i]/std::max(kt[i], kSelf)));
+        }
+        if (!(p_.fixity[i] & Fixity::fixSpin))
+        {
+            const double I = 1.0/p_.invInertia[i];
+            dtMin = std::min(dtMin, std::sqrt(I/std::max(kr[i], ksSelf*R*R)));
+        }
+    }
+    if (dtMin == std::numeric_limits<double>::max())
+    {
+        dtMin = 1.0;   // nothing moves freely
+    }
+    dt_ = integration_.safety*dtMin;
+}
+
+
+void World::computeForces(double dt)
+{
+    const std::size_t n = p_.size();
+    std::fill(p_.f.begin(), p_.f.begin() + n, Vec3{0, 0, 0});
+    std::fill(p_.m.begin(), p_.m.begin() + n, Vec3{0, 0, 0});
+
+    const Vec3* __restrict x = p_.x.data();
+    const Vec3* __restrict v = p_.v.data();
+    const Vec3* __restrict w = p_.w.data();
+    const double* __restrict R = p_.radius.data();
+    Vec3* __restrict f = p_.f.data();
+    Vec3* __restrict m = p_.m.data();
+    const double Ec = contact_.modulus;
+    const double ksRatio = 1.0/contact_.stiffnessRatio;
+    const double mu = contact_.friction;
+    const bool series = contact_.stiffness == ContactParameters::Stiffness::series;
+
+    for (Pair& c : pairs_)
+    {
+        const std::int32_t i = c.i, j = c.j;
+        const Vec3 d = x[j] - x[i];
+        const double r2 = norm2(d);
+        const double cut = R[i] + R[j];
+        if (c.bond < 0 && r2 >= cut*cut)
+        {
+            c.fs = {0, 0, 0};
+            continue;
+        }
+        if (r2 <= 0.0)
+        {
+            continue;   // coincident centres: no defined normal
+        }
+        const models::ContactKinematics k = models::pairKinematics
+        (
+            d, std::sqrt(r2), R[i], R[j], v[i], w[i], v[j], w[j]
+        );
+
+        Vec3 F{0, 0, 0};
+        Vec3 M{0, 0, 0};
+        if (k.gap < 0.0)
+        {
+            double kn, ks;
+            if (series)
+            {
+                kn = models::seriesStiffness(p_.kn[i], p_.kn[j]);
+                ks = models::seriesStiffness(p_.ks[i], p_.ks[j]);
+            }
+            else
+            {
+                kn = models::contactNormalStiffness(R[i], R[j], Ec);
+                ks = kn*ksRatio;
+            }
+            F = models::linearContactForce(k, kn, ks, mu, dt, c.fs);
+        }
+        else
+        {
+            c.fs = {0, 0, 0};
+        }
+
+        if (c.bond >= 0)
+        {
+            models::Bond& b = bonds_[c.bond];
+            models::BreakMode mode;
+            if (models::updateBond(b, k, (w[j] - w[i])*dt, dt, mode))
+            {
+                breaks_.push_back
+                (
+                    BreakEvent
+                    {
+                        time_, x[i] + k.armA, k.n, mode,
+                        p_.id[i], p_.id[j], eventPressure_
+                    }
+                );
+                b.alive = 0;
+                c.bond = -1;
+                --nBonds_;
+            }
+            else
+            {
+                F += b.fn*k.n + b.fs;
+                M = b.mn*k.n + b.ms;
+            }
+        }
+
+        f[j] += F;
+        f[i] -= F;
+        m[j] += cross(k.armB, F) + M;
+        m[i] -= cross(k.armA, F) + M;
+    }
+}
+
+
+double World::wallArea(const Wall& W) const
+{
+    if (W.spanA[0] >= 0 && W.spanA[1] >= 0 && W.spanB[0] >= 0 && W.spanB[1] >= 0)
+    {
+        const Wall& a0 = walls_[W.spanA[0]];
+        const Wall& a1 = walls_[W.spanA[1]];
+        const Wall& b0 = walls_[W.spanB[0]];
+        const Wall& b1 = walls_[W.spanB[1]];
+        return std::abs(dot(a1.point - a0.point, a0.normal))
+              *std::abs(dot(b1.point - b0.point, b0.normal));
+    }
+    return W.area;
+}
+
+
+void World::wallForces(double dt)
+{
+    for (Wall& W : walls_)
+    {
+        W.force = {0, 0, 0};
+        W.normalForce = 0.0;
+        W.stiffness = 0.0;
+    }
+    const bool series = contact_.stiffness == ContactParameters::Stiffness::series;
+    for (WallPair& c : wallPairs_)
+    {
+        Wall& W = walls_[c.wall];
+        const std::int32_t i = c.p;
+        const double R = p_.radius[i];
+        const double gap = dot(p_.x[i] - W.point, W.normal) - R;
+        if (gap >= 0.0)
+        {
+            c.fs = {0, 0, 0};
+            continue;
+        }
+        // Body A = particle, body B = wall; n points from particle to wall
+        models::ContactKinematics k;
+        k.n = -W.normal;
+        k.gap = gap;
+        k.armA = (R + 0.5*gap)*k.n;
+        const Vec3 vrel = W.velocity - p_.v[i] - cross(p_.w[i], k.armA);
+        k.vn = dot(vrel, k.n);
+        k.vt = vrel - k.vn*k.n;
+        k.spin = 0.5*dot(p_.w[i], k.n);
+        const double kn = series
+            ? p_.kn[i] : models::contactNormalStiffness(R, R, contact_.modulus);
+        const double ks = series ? p_.ks[i] : kn/contact_.stiffnessRatio;
+        const Vec3 F = models::linearContactForce(k, kn, ks, W.friction, dt, c.fs);
+        p_.f[i] -= F;
+        p_.m[i] -= cross(k.armA, F);
+        W.force += F;
+        W.normalForce += dot(F, k.n);
+        W.stiffness += kn;
+    }
+    for (Wall& W : walls_)
+    {
+        W.stress = W.normalForce/wallArea(W);
+    }
+}
+
+
+void World::updateWallMotion()
+{
+    for (Wall& W : walls_)
+    {
+        if (W.motion != Wall::Motion::servo)
+        {
+            continue;
+        }
+        double u;
+        if (W.stiffness > 0.0)
+        {
+            const double G = W.gain > 0.0
+                ? W.gain : 0.5*wallArea(W)/(W.stiffness*dt_);
+            u = G*(W.targetStress - W.stress);
+        }
+        else
+        {
+            u = W.targetStress > 0.0 ? W.maxSpeed : 0.0;
+        }
+        u = std::max(-W.maxSpeed, std::min(W.maxSpeed, u));
+        W.velocity = u*W.normal;
+    }
+}
+
+
+void World::integrate(double dt)
+{
+    const std::size_t n = p_.size();
+    const double alpha = integration_.damping;
+    const Vec3 g = integration_.gravity;
+    const bool damp = alpha > 0.0;
+    const bool sym = !symmetryPlanes_.empty();
+
+    Vec3* __restrict x = p_.x.data();
+    Vec3* __restrict v = p_.v.data();
+    Vec3* __restrict w = p_.w.data();
+    const Vec3* __restrict f = p_.f.data();
+    const Vec3* __restrict m = p_.m.data();
+    const Vec3* __restrict ff = p_.fluidForce.data();
+    const Vec3* __restrict fm = p_.fluidMoment.data();
+    const double* __restrict mass = p_.mass.data();
+    const double* __restrict invMass = p_.invMass.data();
+    const double* __restrict invI = p_.invInertia.data();
+    const std::uint8_t* __restrict fix = p_.fixity.data();
+    const Vec3* __restrict x0 = x0_.data();
+    double maxD2 = maxDisplacement2_;
+
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (!(fix[i] & Fixity::fixVelocity))
+        {
+            Vec3 F = f[i] + ff[i] + mass[i]*g;
+            if (damp)
+            {
+                F.x -= alpha*std::abs(F.x)*sgn(v[i].x);
+                F.y -= alpha*std::abs(F.y)*sgn(v[i].y);
+                F.z -= alpha*std::abs(F.z)*sgn(v[i].z);
+            }
+            v[i] += (invMass[i]*dt)*F;
+        }
+        if (!(fix[i] & Fixity::fixSpin))
+        {
+            Vec3 M = m[i] + fm[i];
+            if (damp)
+            {
+                M.x -= alpha*std::abs(M.x)*sgn(w[i].x);
+                M.y -= alpha*std::abs(M.y)*sgn(w[i].y);
+                M.z -= alpha*std::abs(M.z)*sgn(w[i].z);
+            }
+            w[i] += (invI[i]*dt)*M;
+        }
+        if (sym && p_.symmetry[i])
+        {
+            for (std::size_t k = 0; k < symmetryPlanes_.size(); ++k)
+            {
+                if (p_.symmetry[i] & (1u << k))
+                {
+                    const Vec3& nk = symmetryPlanes_[k].normal;
+                    v[i] -= dot(v[i], nk)*nk;
+                    w[i] = dot(w[i], nk)*nk;
+                }
+            }
+        }
+        x[i] += dt*v[i];
+        maxD2 = std::max(maxD2, norm2(x[i] - x0[i]));
+    }
+    maxDisplacement2_ = maxD2;
+
+    for (std::size_t k = 0; k < walls_.size(); ++k)
+    {
+        Wall& W = walls_[k];
+        if (W.motion != Wall::Motion::fixed)
+        {
+            W.point += dt*W.velocity;
+            wallDisplacement_ = std::max
+            (
+                wallDisplacement_,
+                std::abs(dot(W.point - wallPoint0_[k], W.normal))
+            );
+        }
+    }
+}
+
+
+void World::step()
+{
+    // PFC's cycle: law of motion with the forces of the last evaluation, then
+    // neighbours and force-displacement at the new positions, so that every
+    // incremental displacement (v dt) is the one the positions just made.
+    if (!valid_)
+    {
+        initialise();
+    }
+    const double dt = dt_;
+    integrate(dt);
+    time_ += dt;
+    const double dMax = std::sqrt(maxDisplacement2_);
+    if (2.0*dMax >= skin_ || dMax + wallDisplacement_ >= skin_)
+    {
+        rebuild();
+    }
+    computeForces(dt);
+    wallForces(dt);
+    updateWallMotion();
+    ++stats_.steps;
+}
+
+
+void World::run(std::uint64_t nSteps)
+{
+    for (std::uint64_t s = 0; s < nSteps; ++s)
+    {
+        step();
+    }
+}
+
+
+std::size_t World::nContacts() const
+{
+    std::size_t c = 0;
+    for (const Pair& q : pairs_)
+    {
+        const double cut = p_.radius[q.i] + p_.radius[q.j];
+        if (norm2(p_.x[q.j] - p_.x[q.i]) < cut*cut)
+        {
+            ++c;
+        }
+    }
+    return c;
+}
+
+
+double World::kineticEnergy() const
+{
+    double e = 0.0;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+    {
+        e += 0.5*p_.mass[i]*norm2(p_.v[i])
+           + 0.5*norm2(p_.w[i])/p_.invInertia[i];
+    }
+    return e;
+}
+
+
+const WorldStatistics& World::statistics() const
+{
+    const std::size_t n = p_.size();
+    std::size_t b = n*(7*sizeof(Vec3) + 6*sizeof(double) + 2 + 8)
+                  + x0_.capacity()*sizeof(Vec3);
+    b += pairs_.capacity()*sizeof(Pair) + scratchPairs_.capacity()*sizeof(Pair)
+       + keys_.capacity()*8
+       + bonds_.capacity()*sizeof(models::Bond)
+       + wallPairs_.capacity()*sizeof(WallPair)
+       + search_.bytes();
+    stats_.bytes = b;
+    return stats_;
+}
+
+
+std::int32_t World::indexOf(std::int64_t id) const
+{
+    for (std::size_t i = 0; i < p_.size(); ++i)
+    {
+        if (p_.id[i] == id)
+        {
+            return std::int32_t(i);
+        }
+    }
+    return -1;
+}
+
+} // namespace dem

@@ -1,0 +1,15 @@
+# Catch2 v2 (Debian's catch2 package) unit and physics tests of libdem
+find_path(CATCH2_INCLUDE_DIR catch2/catch.hpp REQUIRED)
+
+add_executable(demTests
+    main.cpp
+    testContact.cpp
+    testBond.cpp
+    testNeighbour.cpp
+    testWorld.cpp
+)
+target_include_directories(demTests PRIVATE ${CATCH2_INCLUDE_DIR})
+target_link_libraries(demTests PRIVATE dem)
+
+add_test(NAME demUnit COMMAND demTests "[unit]")
+add_test(NAME demPhysics COMMAND demTests "[physics]")

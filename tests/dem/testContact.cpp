@@ -1,0 +1,124 @@
+// Linear contact model against analytic solutions.
+#include "dem/World.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace dem;
+
+namespace
+{
+constexpr double pi = 3.14159265358979323846;
+}
+
+TEST_CASE("two-sphere normal collision: duration, restitution, energy",
+          "[physics][contact]")
+{
+    // Equal spheres, head-on, no damping. Linear spring: half a period of
+    // the reduced-mass oscillator, T = pi sqrt(m_eff/kn), e = 1.
+    const double R = 1e-3, rho = 2600, Ec = 1e8, u = 0.1;
+    const double m = 4.0/3.0*pi*R*R*R*rho;
+    const double kn = 2.0*R*Ec;                 // Eq 2-3, R~ = R
+    const double T = pi*std::sqrt(0.5*m/kn);
+
+    for (const int perContact : {100, 200})
+    {
+        ContactParameters cp;
+        cp.modulus = Ec;
+        cp.friction = 0.5;
+        IntegrationParameters ip;
+        ip.damping = 0.0;
+        ip.timeStep = T/perContact;
+        World world(cp, BondParameters{}, ip);
+        world.addParticle({0, 0, 0}, R, rho, {u, 0, 0});
+        world.addParticle({2*R + 10*u*ip.timeStep, 0, 0}, R, rho, {-u, 0, 0});
+
+        const double E0 = world.kineticEnergy();
+        int inContact = 0;
+        double maxDrift = 0.0;
+        for (int s = 0; s < 3*perContact; ++s)
+        {
+            world.step();
+            const Particles& P = world.particles();
+            const double gap = norm(P.x[1] - P.x[0]) - 2*R;
+            if (gap < 0)
+            {
+                ++inContact;
+                // Energy at integer time: mean of the half-step velocities
+                // is not available, so bound the leapfrog's O((w dt)^2)
+                // shadow-energy oscillation with the half-step kinetic energy
+                const double E = world.kineticEnergy() + 0.5*kn*gap*gap;
+                maxDrift = std::max(maxDrift, std::abs(E/E0 - 1));
+            }
+        }
+        const Particles& P = world.particles();
+        const double e = (P.v[1].x - P.v[0].x)/(2*u);
+        const double Tm = inContact*ip.timeStep;
+        const double E1 = world.kineticEnergy();
+        std::printf
+        (
+            "collision dt=T/%d: T=%.9g Tm=%.9g (err %.3g dt) e=%.12g "
+            "E1/E0-1=%.3g maxDrift=%.3g\n",
+            perContact, T, Tm, (Tm - T)/ip.timeStep, e, E1/E0 - 1, maxDrift
+        );
+        // Entry and exit each fall inside one step: |Tm - T| <= dt
+        CHECK(std::abs(Tm - T) <= 1.0*ip.timeStep);
+        // Symplectic integrator; the only loss is the force kink at entry
+        // and exit, O((w dt)^2) = O((pi/N)^2)
+        CHECK(std::abs(e - 1.0) < 2.0*std::pow(pi/perContact, 2));
+        CHECK(std::abs(E1/E0 - 1.0) < 4.0*std::pow(pi/perContact, 2));
+        // Half-step kinetic energy is off by O(w dt) inside the contact
+        CHECK(maxDrift < 2.0*pi/perContact);
+    }
+}
+
+TEST_CASE("sphere sliding on a wall decelerates at mu g", "[physics][contact]")
+{
+    // Sphere resting on a horizontal wall (equilibrium overlap m g/kn),
+    // launched at v0 without spin. While it slips: dv/dt = -mu g and
+    // dw/dt = 5 mu g/(2 R); slip ends at v = 5/7 v0, t = 2 v0/(7 mu g).
+    const double R = 1e-3, rho = 2600, Ec = 1e8, mu = 0.3, g = 9.81, v0 = 1.0;
+    const double m = 4.0/3.0*pi*R*R*R*rho;
+    const double kn = 2.0*R*Ec;
+
+    ContactParameters cp;
+    cp.modulus = Ec;
+    cp.stiffnessRatio = 2.5;
+    IntegrationParameters ip;
+    ip.damping = 0.0;
+    ip.timeStep = 1e-6;
+    ip.gravity = {0, 0, -g};
+    World world(cp, BondParameters{}, ip);
+    world.addParticle({0, 0, R - m*g/kn}, R, rho, {v0, 0, 0});
+    Wall floor;
+    floor.point = {0, 0, 0};
+    floor.normal = {0, 0, 1};
+    floor.friction = mu;
+    world.addWall(floor);
+
+    const double tSlip = 2.0*v0/(7.0*mu*g);
+    const auto n1 = std::uint64_t(0.1*tSlip/ip.timeStep);
+    const auto n2 = std::uint64_t(0.9*tSlip/ip.timeStep);
+    world.run(n1);
+    const double v1 = world.particles().v[0].x, t1 = world.time();
+    world.run(n2 - n1);
+    const double v2 = world.particles().v[0].x, t2 = world.time();
+    const double a = (v2 - v1)/(t2 - t1);
+    world.run(std::uint64_t(0.5*tSlip/ip.timeStep));
+    const double vRoll = world.particles().v[0].x;
+    const double wRoll = world.particles().w[0].y;
+    std::printf
+    (
+        "sliding: a=%.10g (mu g=%.10g, rel err %.3g) vRoll=%.8g (5/7=%.8g) "
+        "w R=%.8g\n", a, -mu*g, a/(-mu*g) - 1, vRoll, 5.0/7.0, wRoll*R
+    );
+    // During slip the friction force is exactly mu m g: only round-off and
+    // the O(g dt) spring transient before t1 remain
+    CHECK(a == Approx(-mu*g).epsilon(1e-6));
+    // Rolling: the elastic shear spring oscillates about the rolling state
+    // with amplitude ~ mu g/(omega_s) relative, well under 0.5 %
+    CHECK(vRoll == Approx(5.0/7.0*v0).epsilon(5e-3));
+    CHECK(wRoll*R == Approx(vRoll).epsilon(5e-3));
+}

@@ -1,0 +1,158 @@
+// Whole-system tests: servo walls on a bonded box, symmetry planes,
+// determinism.
+#include "dem/Packing.hpp"
+#include "dem/World.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <cstring>
+
+using namespace dem;
+
+namespace
+{
+Packing smallBox(std::uint64_t seed)
+{
+    PackingParameters pp;
+    pp.nParticles = 800;
+    pp.rMin = 0.5e-3;
+    pp.rMax = 1.0e-3;
+    pp.porosity = 0.4;
+    pp.modulus = 1e8;
+    pp.seed = seed;
+    pp.relaxSteps = 300;
+    return packBox(pp);
+}
+
+World bondedBox(const Packing& pk, std::uint64_t seed)
+{
+    ContactParameters cp;
+    cp.modulus = 1e8;
+    cp.stiffnessRatio = 2.5;
+    cp.friction = 0.5;
+    BondParameters bp;
+    bp.modulus = 1e8;
+    bp.stiffnessRatio = 2.5;
+    bp.tensileStrength = 1e12;
+    bp.cohesion = 1e12;
+    bp.gapTolerance = 0.05e-3;
+    IntegrationParameters ip;
+    World world(cp, bp, ip, seed);
+    addPacking(world, pk, 2600, 0.0);
+    world.bondContacts();
+    return world;
+}
+}
+
+TEST_CASE("packing reaches the target porosity and is dense",
+          "[unit][packing]")
+{
+    const Packing pk = smallBox(1);
+    World world = bondedBox(pk, 1);
+    world.initialise();
+    const double coord = 2.0*double(world.nContacts())/double(pk.x.size());
+    std::printf("packing: porosity %.4f, contacts/particle %.2f, bonds %zu\n",
+        pk.porosity, coord, world.nBonds());
+    // Radii are drawn until the volume fits: porosity within 1 % of target
+    CHECK(pk.porosity == Approx(0.4).margin(0.01));
+    // A jammed packing: mean coordination well above the isostatic 4
+    CHECK(coord > 4.0);
+    // Every particle inside the box
+    for (std::size_t k = 0; k < pk.x.size(); ++k)
+    {
+        CHECK(pk.x[k].x > pk.lo.x);
+        CHECK(pk.x[k].z < pk.hi.z);
+    }
+}
+
+TEST_CASE("servo walls hold a set stress on a bonded box within 1 %",
+          "[physics][walls]")
+{
+    const Packing pk = smallBox(2);
+    World world = bondedBox(pk, 2);
+    const double target = 1e6;
+    for (Wall& W : world.walls())
+    {
+        W.motion = Wall::Motion::servo;
+        W.targetStress = target;
+        W.maxSpeed = 0.05;
+    }
+    world.run(4000);
+    // Mean and worst stress over a further window of steps
+    double worst = 0.0;
+    std::vector<double> mean(6, 0.0);
+    const int window = 500;
+    for (int s = 0; s < window; ++s)
+    {
+        world.step();
+        for (int k = 0; k < 6; ++k)
+        {
+            const double sk = world.walls()[k].stress;
+            mean[k] += sk/window;
+            worst = std::max(worst, std::abs(sk/target - 1));
+        }
+    }
+    for (int k = 0; k < 6; ++k)
+    {
+        std::printf("servo wall %d: mean stress %.6g (rel err %.3g)\n",
+            k, mean[k], mean[k]/target - 1);
+        CHECK(mean[k] == Approx(target).epsilon(0.01));
+    }
+    std::printf("servo: worst instantaneous rel err %.3g\n", worst);
+    CHECK(worst < 0.01);
+}
+
+TEST_CASE("symmetry plane: touching particles keep zero normal velocity",
+          "[unit][walls]")
+{
+    ContactParameters cp;
+    cp.modulus = 1e8;
+    IntegrationParameters ip;
+    ip.damping = 0.0;
+    World world(cp, BondParameters{}, ip);
+    world.addParticle({0.0, 0, 0}, 1e-3, 2600, {1, 2, 3});
+    world.addParticle({5e-3, 0, 0}, 1e-3, 2600, {1, 2, 3});
+    world.particles().w[0] = {4, 5, 6};
+    world.addSymmetryPlane(SymmetryPlane{{0.5e-3, 0, 0}, {1, 0, 0}});
+    world.run(10);
+    const Particles& P = world.particles();
+    const std::int32_t a = world.indexOf(0), b = world.indexOf(1);
+    CHECK(P.v[a].x == 0.0);
+    CHECK(P.v[a].y == 2.0);
+    CHECK(P.w[a].x == 4.0);
+    CHECK(P.w[a].y == 0.0);
+    CHECK(P.v[b].x == 1.0);   // not touching: free
+}
+
+TEST_CASE("same seed gives bit-identical runs", "[unit][determinism]")
+{
+    auto runOnce = [](std::uint64_t seed)
+    {
+        const Packing pk = smallBox(seed);
+        World world = bondedBox(pk, seed);
+        Wall& top = world.walls()[5];
+        top.motion = Wall::Motion::velocity;
+        top.velocity = {0, 0, -0.05};
+        world.run(1500);
+        std::vector<double> out;
+        const Particles& P = world.particles();
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            out.push_back(double(P.id[i]));
+            out.push_back(P.x[i].x);
+            out.push_back(P.x[i].y);
+            out.push_back(P.x[i].z);
+            out.push_back(P.w[i].z);
+        }
+        out.push_back(double(world.nBonds()));
+        out.push_back(world.walls()[5].stress);
+        return out;
+    };
+    const auto a = runOnce(5);
+    const auto b = runOnce(5);
+    const auto c = runOnce(6);
+    REQUIRE(a.size() == b.size());
+    CHECK(std::memcmp(a.data(), b.data(), a.size()*sizeof(double)) == 0);
+    CHECK(a != c);
+}
