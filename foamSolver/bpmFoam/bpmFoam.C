@@ -59,6 +59,12 @@ int main(int argc, char *argv[])
     #include "createTime.H"
     #include "createMesh.H"
     #include "createFields.H"
+
+    // libdem reports impossible states (a non-finite position, say) as C++
+    // exceptions: turn them into OpenFOAM's fatal error
+    try
+    {
+
     #include "createDem.H"
 
     Info<< "\nStarting time loop\n" << endl;
@@ -79,6 +85,15 @@ int main(int argc, char *argv[])
     }
 
     #include "demSummary.H"
+
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "DEM (libdem): " << e.what() << nl
+            << "    at time " << runTime.timeName()
+            << exit(FatalError);
+    }
 
     Info<< "End\n" << endl;
 

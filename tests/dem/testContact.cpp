@@ -122,3 +122,45 @@ TEST_CASE("sphere sliding on a wall decelerates at mu g", "[physics][contact]")
     CHECK(vRoll == Approx(5.0/7.0*v0).epsilon(5e-3));
     CHECK(wRoll*R == Approx(vRoll).epsilon(5e-3));
 }
+
+TEST_CASE("series stiffness (Eq 4, 5): collision duration uses kA kB/(kA+kB)",
+          "[physics][contact]")
+{
+    const double R = 1e-3, rho = 2600, u = 0.1;
+    const double kA = 1e5, kB = 4e5;
+    const double kn = kA*kB/(kA + kB);
+    const double m = 4.0/3.0*pi*R*R*R*rho;
+    const double T = pi*std::sqrt(0.5*m/kn);
+    ContactParameters cp;
+    cp.stiffness = ContactParameters::Stiffness::series;
+    IntegrationParameters ip;
+    ip.damping = 0.0;
+    ip.timeStep = T/200;
+    World world(cp, BondParameters{}, ip);
+    const auto a = world.addParticle({0, 0, 0}, R, rho, {u, 0, 0});
+    const auto b = world.addParticle({2*R + 5*u*ip.timeStep, 0, 0}, R, rho,
+                                     {-u, 0, 0});
+    world.setParticleStiffness(a, kA, kA);
+    world.setParticleStiffness(b, kB, kB);
+    int inContact = 0;
+    double maxOverlap = 0.0;
+    for (int s = 0; s < 600; ++s)
+    {
+        world.step();
+        const Particles& P = world.particles();
+        const double gap = norm(P.x[1] - P.x[0]) - 2*R;
+        if (gap < 0)
+        {
+            ++inContact;
+            maxOverlap = std::max(maxOverlap, -gap);
+        }
+    }
+    const double Tm = inContact*ip.timeStep;
+    // Peak overlap of the reduced-mass oscillator: u_rel sqrt(m_eff/kn)
+    const double peak = 2*u*std::sqrt(0.5*m/kn);
+    std::printf("series: T=%.9g Tm=%.9g peak=%.9g measured=%.9g\n",
+        T, Tm, peak, maxOverlap);
+    CHECK(std::abs(Tm - T) <= ip.timeStep);
+    // Sampled once per step: the peak is missed by at most (w dt)^2/8
+    CHECK(maxOverlap == Approx(peak).epsilon(1e-3));
+}

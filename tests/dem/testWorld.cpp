@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 
 #include <cstdio>
+#include <cmath>
 #include <cstring>
 
 using namespace dem;
@@ -155,4 +156,33 @@ TEST_CASE("same seed gives bit-identical runs", "[unit][determinism]")
     REQUIRE(a.size() == b.size());
     CHECK(std::memcmp(a.data(), b.data(), a.size()*sizeof(double)) == 0);
     CHECK(a != c);
+}
+
+TEST_CASE("a non-finite state stops the run with the particle's id",
+          "[unit][errors]")
+{
+    ContactParameters cp;
+    cp.modulus = 1e8;
+    World world(cp, BondParameters{}, IntegrationParameters{});
+    world.addParticle({0, 0, 0}, 1e-3, 2600);
+    world.addParticle({5e-3, 0, 0}, 1e-3, 2600);
+    world.run(5);
+    world.particles().fluidForce[world.indexOf(1)] = {std::nan(""), 0, 0};
+    CHECK_THROWS_WITH(world.run(5), Catch::Contains("particle id 1"));
+}
+
+TEST_CASE("impossible parameters are refused", "[unit][errors]")
+{
+    ContactParameters bad;
+    bad.modulus = -1;
+    CHECK_THROWS_AS(World(bad, BondParameters{}, IntegrationParameters{}),
+                    std::invalid_argument);
+    World world(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+    CHECK_THROWS_AS(world.addParticle({0, 0, 0}, -1e-3, 2600),
+                    std::invalid_argument);
+    PackingParameters pp;
+    pp.nParticles = 10;
+    pp.rMin = 2e-3;
+    pp.rMax = 1e-3;
+    CHECK_THROWS_AS(packBox(pp), std::invalid_argument);
 }

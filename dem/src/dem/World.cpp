@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 
 namespace dem
 {
@@ -442,6 +443,24 @@ void World::rebuild()
     const auto t0 = std::chrono::steady_clock::now();
     const std::size_t n = p_.size();
 
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if
+        (
+            !std::isfinite(p_.x[i].x) || !std::isfinite(p_.x[i].y)
+         || !std::isfinite(p_.x[i].z) || !std::isfinite(norm2(p_.v[i]))
+        )
+        {
+            throw std::runtime_error
+            (
+                "dem::World: particle id " + std::to_string(p_.id[i])
+              + " has a non-finite position or velocity at t = "
+              + std::to_string(time_) + " s (time step too large for the"
+                " stiffness, or a non-finite external force)"
+            );
+        }
+    }
+
     compactBonds();
     if
     (
@@ -842,6 +861,7 @@ void World::integrate(double dt)
     const std::uint8_t* __restrict fix = p_.fixity.data();
     const Vec3* __restrict x0 = x0_.data();
     double maxD2 = maxDisplacement2_;
+    bool nonFinite = false;
 
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -880,9 +900,12 @@ void World::integrate(double dt)
             }
         }
         x[i] += dt*v[i];
-        maxD2 = std::max(maxD2, norm2(x[i] - x0[i]));
+        const double d2 = norm2(x[i] - x0[i]);
+        maxD2 = d2 > maxD2 ? d2 : maxD2;
+        nonFinite |= (d2 != d2);
     }
-    maxDisplacement2_ = maxD2;
+    // A NaN anywhere forces the rebuild, which reports the particle
+    maxDisplacement2_ = nonFinite ? std::numeric_limits<double>::quiet_NaN() : maxD2;
 
     for (std::size_t k = 0; k < walls_.size(); ++k)
     {
@@ -912,8 +935,10 @@ void World::step()
     const double dt = dt_;
     integrate(dt);
     time_ += dt;
+    // Written so that a NaN displacement also triggers the rebuild, whose
+    // finiteness check then stops the run
     const double dMax = std::sqrt(maxDisplacement2_);
-    if (2.0*dMax >= skin_ || dMax + wallDisplacement_ >= skin_)
+    if (!(2.0*dMax < skin_) || !(dMax + wallDisplacement_ < skin_))
     {
         rebuild();
     }
