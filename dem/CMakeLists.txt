@@ -1,7 +1,7 @@
 # libdem: the bonded-particle DEM library of bpmFoam (no OpenFOAM).
 #   cmake -S dem -B build/dem && cmake --build build/dem && ctest --test-dir build/dem
 cmake_minimum_required(VERSION 3.16)
-project(bpmFoamDem VERSION 0.1 LANGUAGES CXX)
+project(bpmFoamDem VERSION 0.1 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,7 +18,11 @@ add_library(dem SHARED
     src/dem/World.cpp
     src/dem/Packing.cpp
     src/dem/neighbour/NeighbourSearch.cpp
+    src/dem/io/StateFile.cpp
 )
+find_package(HDF5 REQUIRED COMPONENTS C)
+target_include_directories(dem PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(dem PRIVATE ${HDF5_C_LIBRARIES})
 target_include_directories(dem PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
 target_compile_options(dem PRIVATE -Wall -Wextra -Wno-unused-parameter)

@@ -7,6 +7,7 @@ add_executable(demTests
     testBond.cpp
     testNeighbour.cpp
     testWorld.cpp
+    testStateFile.cpp
 )
 target_include_directories(demTests PRIVATE ${CATCH2_INCLUDE_DIR})
 target_link_libraries(demTests PRIVATE dem)

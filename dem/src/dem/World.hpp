@@ -22,10 +22,19 @@
 #include "dem/neighbour/NeighbourSearch.hpp"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace dem
 {
+
+class World;
+
+namespace io
+{
+void writeState(const World& world, const std::string& path);
+void readState(World& world, const std::string& path);
+}
 
 //- One bond failure (SPEC 2): where, when, how, between whom
 struct BreakEvent
@@ -157,6 +166,10 @@ public:
     std::int32_t indexOf(std::int64_t id) const;
 
 private:
+    // The state file reads and writes every member below
+    friend void io::writeState(const World&, const std::string&);
+    friend void io::readState(World&, const std::string&);
+
     void rebuild();
     void reorder();
     void computeTimeStep();

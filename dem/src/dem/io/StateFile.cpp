@@ -1,0 +1,719 @@
+#include "dem/io/StateFile.hpp"
+#include "dem/World.hpp"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <type_traits>
+#include <vector>
+
+namespace dem
+{
+namespace io
+{
+
+namespace
+{
+
+template<class T> hid_t h5type();
+template<> hid_t h5type<double>() { return H5T_NATIVE_DOUBLE; }
+template<> hid_t h5type<std::int32_t>() { return H5T_NATIVE_INT32; }
+template<> hid_t h5type<std::int64_t>() { return H5T_NATIVE_INT64; }
+template<> hid_t h5type<std::uint64_t>() { return H5T_NATIVE_UINT64; }
+template<> hid_t h5type<std::uint8_t>() { return H5T_NATIVE_UINT8; }
+
+//- Owns an HDF5 identifier
+class Handle
+{
+public:
+    Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
+    ~Handle() { if (id_ >= 0) { close_(id_); } }
+    Handle(const Handle&) = delete;
+    Handle& operator=(const Handle&) = delete;
+    operator hid_t() const { return id_; }
+    bool valid() const { return id_ >= 0; }
+private:
+    hid_t id_;
+    herr_t (*close_)(hid_t);
+};
+
+//- Error context: the file being read or written
+struct Context
+{
+    std::string file;
+
+    [[noreturn]] void fail(const std::string& where, const std::string& what) const
+    {
+        throw StateFileError
+        (
+            "DEM state file " + file + ": " + where + ": " + what
+        );
+    }
+};
+
+// ---- writing ----------------------------------------------------------------
+
+struct Writer
+{
+    const Context& ctx;
+    hid_t group;
+    std::string path;
+
+    void array
+    (
+        const char* name, hid_t type, int rank, const hsize_t* dims,
+        const void* data
+    ) const
+    {
+        Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
+        Handle set
+        (
+            H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT,
+                       H5P_DEFAULT),
+            H5Dclose
+        );
+        if (!space.valid() || !set.valid())
+        {
+            ctx.fail(path + "/" + name, "cannot create dataset");
+        }
+        if (dims[0] > 0 && H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+        {
+            ctx.fail(path + "/" + name, "write failed");
+        }
+    }
+
+    template<class T>
+    void put(const char* name, const std::vector<T>& v) const
+    {
+        const hsize_t dims[1] = {v.size()};
+        array(name, h5type<T>(), 1, dims, v.data());
+    }
+
+    void put(const char* name, const std::vector<Vec3>& v) const
+    {
+        static_assert(sizeof(Vec3) == 3*sizeof(double), "Vec3 is 3 doubles");
+        const hsize_t dims[2] = {v.size(), 3};
+        array(name, H5T_NATIVE_DOUBLE, 2, dims, v.data());
+    }
+
+    template<class S, class F>
+    void field(const char* name, const std::vector<S>& s, F f) const
+    {
+        using T = std::decay_t<decltype(f(std::declval<const S&>()))>;
+        std::vector<T> out;
+        out.reserve(s.size());
+        for (const S& e : s)
+        {
+            out.push_back(f(e));
+        }
+        put(name, out);
+    }
+
+    template<class T>
+    void attr(const char* name, T value) const
+    {
+        Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+        Handle a
+        (
+            H5Acreate2(group, name, h5type<T>(), space, H5P_DEFAULT, H5P_DEFAULT),
+            H5Aclose
+        );
+        if (!a.valid() || H5Awrite(a, h5type<T>(), &value) < 0)
+        {
+            ctx.fail(path + "@" + name, "cannot write attribute");
+        }
+    }
+
+    void attr(const char* name, bool value) const
+    {
+        attr(name, std::int32_t(value));
+    }
+};
+
+Handle makeGroup(const Context& ctx, hid_t parent, const char* name)
+{
+    Handle g(H5Gcreate2(parent, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    if (!g.valid())
+    {
+        ctx.fail(std::string("/") + name, "cannot create group");
+    }
+    return Handle(H5Gopen2(parent, name, H5P_DEFAULT), H5Gclose);
+}
+
+// ---- reading ----------------------------------------------------------------
+
+struct Reader
+{
+    const Context& ctx;
+    hid_t group;
+    std::string path;
+
+    //- Read a dataset of rank 1 (width 0) or rank 2 (n x width)
+    template<class T>
+    std::vector<T> raw(const char* name, int width, std::size_t expected) const
+    {
+        const std::string where = path + "/" + name;
+        if (H5Lexists(group, name, H5P_DEFAULT) <= 0)
+        {
+            ctx.fail(where, "missing dataset");
+        }
+        Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
+        if (!set.valid())
+        {
+            ctx.fail(where, "cannot open dataset");
+        }
+        Handle space(H5Dget_space(set), H5Sclose);
+        const int rank = H5Sget_simple_extent_ndims(space);
+        const int wantRank = width > 0 ? 2 : 1;
+        hsize_t dims[2] = {0, 0};
+        if (rank != wantRank || H5Sget_simple_extent_dims(space, dims, nullptr) < 0)
+        {
+            ctx.fail(where, "expected rank " + std::to_string(wantRank));
+        }
+        if (width > 0 && dims[1] != hsize_t(width))
+        {
+            ctx.fail(where, "expected " + std::to_string(width) + " columns");
+        }
+        if (expected != std::size_t(-1) && dims[0] != expected)
+        {
+            ctx.fail
+            (
+                where, "expected " + std::to_string(expected) + " rows, found "
+              + std::to_string(dims[0])
+            );
+        }
+        std::vector<T> v(dims[0]*(width > 0 ? hsize_t(width) : 1));
+        if
+        (
+            !v.empty()
+         && H5Dread(set, h5type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0
+        )
+        {
+            ctx.fail(where, "read failed (corrupt data)");
+        }
+        return v;
+    }
+
+    template<class T>
+    std::vector<T> get(const char* name, std::size_t expected = std::size_t(-1)) const
+    {
+        return raw<T>(name, 0, expected);
+    }
+
+    std::vector<Vec3> vec(const char* name, std::size_t expected = std::size_t(-1)) const
+    {
+        const std::vector<double> d = raw<double>(name, 3, expected);
+        std::vector<Vec3> v(d.size()/3);
+        for (std::size_t k = 0; k < v.size(); ++k)
+        {
+            v[k] = {d[3*k], d[3*k + 1], d[3*k + 2]};
+        }
+        return v;
+    }
+
+    template<class T>
+    T attr(const char* name) const
+    {
+        const std::string where = path + "@" + name;
+        if (H5Aexists(group, name) <= 0)
+        {
+            ctx.fail(where, "missing attribute");
+        }
+        Handle a(H5Aopen(group, name, H5P_DEFAULT), H5Aclose);
+        T value{};
+        if (!a.valid() || H5Aread(a, h5type<T>(), &value) < 0)
+        {
+            ctx.fail(where, "cannot read attribute");
+        }
+        return value;
+    }
+
+    double d(const char* name) const { return attr<double>(name); }
+    std::int64_t i(const char* name) const { return attr<std::int64_t>(name); }
+    bool b(const char* name) const { return attr<std::int32_t>(name) != 0; }
+};
+
+Handle openGroup(const Context& ctx, hid_t file, const char* name)
+{
+    if (H5Lexists(file, name, H5P_DEFAULT) <= 0)
+    {
+        ctx.fail(std::string("/") + name, "missing group");
+    }
+    Handle g(H5Gopen2(file, name, H5P_DEFAULT), H5Gclose);
+    if (!g.valid())
+    {
+        ctx.fail(std::string("/") + name, "cannot open group");
+    }
+    return Handle(H5Gopen2(file, name, H5P_DEFAULT), H5Gclose);
+}
+
+void fsyncPath(const std::string& p)
+{
+    const int fd = ::open(p.c_str(), O_RDONLY);
+    if (fd >= 0)
+    {
+        ::fsync(fd);
+        ::close(fd);
+    }
+}
+
+std::string directoryOf(const std::string& p)
+{
+    const auto slash = p.find_last_of('/');
+    return slash == std::string::npos ? std::string(".") : p.substr(0, slash + 1);
+}
+
+} // namespace
+
+
+void writeState(const World& w, const std::string& path)
+{
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const Context ctx{path};
+    const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+    {
+        Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+        if (!file.valid())
+        {
+            ctx.fail(tmp, "cannot create file");
+        }
+        try
+        {
+            const Writer root{ctx, file, ""};
+            root.attr("format", std::int32_t(0x44454d53));   // "DEMS"
+            root.attr("version", std::int32_t(stateFileVersion));
+            root.attr("time", w.time_);
+            root.attr("timeStep", w.dt_);
+            root.attr("eventPressure", w.eventPressure_);
+            root.attr("nextId", w.nextId_);
+            root.attr("nBonds", std::int64_t(w.nBonds_));
+            root.attr("steps", std::uint64_t(w.stats_.steps));
+            root.attr("rebuilds", std::uint64_t(w.stats_.rebuilds));
+            root.attr("valid", w.valid_);
+            root.attr("sorted", w.sorted_);
+            root.attr("skin", w.skin_);
+            root.attr("maxDisplacement2", w.maxDisplacement2_);
+            root.attr("wallDisplacement", w.wallDisplacement_);
+            root.put("rngState", std::vector<std::uint64_t>
+            (
+                w.random_.state().begin(), w.random_.state().end()
+            ));
+
+            {
+                Handle g = makeGroup(ctx, file, "parameters");
+                const Writer p{ctx, g, "/parameters"};
+                const ContactParameters& c = w.contact_;
+                p.attr("contactStiffness", std::int32_t(c.stiffness));
+                p.attr("contactModulus", c.modulus);
+                p.attr("contactStiffnessRatio", c.stiffnessRatio);
+                p.attr("contactFriction", c.friction);
+                const BondParameters& b = w.bond_;
+                p.attr("bondModulus", b.modulus);
+                p.attr("bondStiffnessRatio", b.stiffnessRatio);
+                p.attr("bondRadiusMultiplier", b.radiusMultiplier);
+                p.attr("bondTensileStrength", b.tensileStrength);
+                p.attr("bondTensileStrengthStd", b.tensileStrengthStd);
+                p.attr("bondCohesion", b.cohesion);
+                p.attr("bondCohesionStd", b.cohesionStd);
+                p.attr("bondFrictionAngle", b.frictionAngle);
+                p.attr("bondGapTolerance", b.gapTolerance);
+                const IntegrationParameters& i = w.integration_;
+                p.attr("damping", i.damping);
+                p.attr("safety", i.safety);
+                p.attr("fixedTimeStep", i.timeStep);
+                p.attr("skin", i.skin);
+                p.attr("sortInterval", std::int32_t(i.sortInterval));
+                p.put("gravity", std::vector<Vec3>{i.gravity});
+            }
+            {
+                Handle g = makeGroup(ctx, file, "particles");
+                const Writer p{ctx, g, "/particles"};
+                const Particles& P = w.p_;
+                p.put("id", P.id);
+                p.put("x", P.x);
+                p.put("v", P.v);
+                p.put("w", P.w);
+                p.put("f", P.f);
+                p.put("m", P.m);
+                p.put("fluidForce", P.fluidForce);
+                p.put("fluidMoment", P.fluidMoment);
+                p.put("radius", P.radius);
+                p.put("mass", P.mass);
+                p.put("invMass", P.invMass);
+                p.put("invInertia", P.invInertia);
+                p.put("kn", P.kn);
+                p.put("ks", P.ks);
+                p.put("fixity", P.fixity);
+                p.put("symmetry", P.symmetry);
+                p.put("x0", w.x0_);
+            }
+            {
+                Handle g = makeGroup(ctx, file, "pairs");
+                const Writer p{ctx, g, "/pairs"};
+                const auto& s = w.pairs_;
+                p.field("i", s, [](const Pair& e) { return e.i; });
+                p.field("j", s, [](const Pair& e) { return e.j; });
+                p.field("bond", s, [](const Pair& e) { return e.bond; });
+                p.field("fs", s, [](const Pair& e) { return e.fs; });
+            }
+            {
+                Handle g = makeGroup(ctx, file, "bonds");
+                const Writer p{ctx, g, "/bonds"};
+                using B = models::Bond;
+                const auto& s = w.bonds_;
+                p.field("i", s, [](const B& e) { return e.i; });
+                p.field("j", s, [](const B& e) { return e.j; });
+                p.field("alive", s, [](const B& e) { return e.alive; });
+                p.field("fs", s, [](const B& e) { return e.fs; });
+                p.field("ms", s, [](const B& e) { return e.ms; });
+                p.field("fn", s, [](const B& e) { return e.fn; });
+                p.field("mn", s, [](const B& e) { return e.mn; });
+                p.field("knA", s, [](const B& e) { return e.knA; });
+                p.field("ksA", s, [](const B& e) { return e.ksA; });
+                p.field("knI", s, [](const B& e) { return e.knI; });
+                p.field("ksJ", s, [](const B& e) { return e.ksJ; });
+                p.field("invArea", s, [](const B& e) { return e.invArea; });
+                p.field("rbOverI", s, [](const B& e) { return e.rbOverI; });
+                p.field("rbOverJ", s, [](const B& e) { return e.rbOverJ; });
+                p.field("sigmaC", s, [](const B& e) { return e.sigmaC; });
+                p.field("cohesion", s, [](const B& e) { return e.cohesion; });
+                p.field("tanPhi", s, [](const B& e) { return e.tanPhi; });
+            }
+            {
+                Handle g = makeGroup(ctx, file, "wallPairs");
+                const Writer p{ctx, g, "/wallPairs"};
+                const auto& s = w.wallPairs_;
+                p.field("particle", s, [](const WallPair& e) { return e.p; });
+                p.field("wall", s, [](const WallPair& e) { return e.wall; });
+                p.field("fs", s, [](const WallPair& e) { return e.fs; });
+            }
+            {
+                Handle g = makeGroup(ctx, file, "walls");
+                const Writer p{ctx, g, "/walls"};
+                const auto& s = w.walls_;
+                p.field("point", s, [](const Wall& e) { return e.point; });
+                p.field("normal", s, [](const Wall& e) { return e.normal; });
+                p.field("motion", s, [](const Wall& e) { return std::int32_t(e.motion); });
+                p.field("velocity", s, [](const Wall& e) { return e.velocity; });
+                p.field("friction", s, [](const Wall& e) { return e.friction; });
+                p.field("targetStress", s, [](const Wall& e) { return e.targetStress; });
+                p.field("gain", s, [](const Wall& e) { return e.gain; });
+                p.field("maxSpeed", s, [](const Wall& e) { return e.maxSpeed; });
+                p.field("area", s, [](const Wall& e) { return e.area; });
+                p.field("spanA0", s, [](const Wall& e) { return std::int32_t(e.spanA[0]); });
+                p.field("spanA1", s, [](const Wall& e) { return std::int32_t(e.spanA[1]); });
+                p.field("spanB0", s, [](const Wall& e) { return std::int32_t(e.spanB[0]); });
+                p.field("spanB1", s, [](const Wall& e) { return std::int32_t(e.spanB[1]); });
+                p.field("force", s, [](const Wall& e) { return e.force; });
+                p.field("normalForce", s, [](const Wall& e) { return e.normalForce; });
+                p.field("stiffness", s, [](const Wall& e) { return e.stiffness; });
+                p.field("stress", s, [](const Wall& e) { return e.stress; });
+                p.put("point0", w.wallPoint0_);
+            }
+            {
+                Handle g = makeGroup(ctx, file, "symmetryPlanes");
+                const Writer p{ctx, g, "/symmetryPlanes"};
+                const auto& s = w.symmetryPlanes_;
+                p.field("point", s, [](const SymmetryPlane& e) { return e.point; });
+                p.field("normal", s, [](const SymmetryPlane& e) { return e.normal; });
+            }
+            {
+                Handle g = makeGroup(ctx, file, "breaks");
+                const Writer p{ctx, g, "/breaks"};
+                const auto& s = w.breaks_;
+                p.field("time", s, [](const BreakEvent& e) { return e.time; });
+                p.field("centre", s, [](const BreakEvent& e) { return e.centre; });
+                p.field("normal", s, [](const BreakEvent& e) { return e.normal; });
+                p.field("mode", s, [](const BreakEvent& e) { return std::uint8_t(e.mode); });
+                p.field("idA", s, [](const BreakEvent& e) { return e.idA; });
+                p.field("idB", s, [](const BreakEvent& e) { return e.idB; });
+                p.field("pressure", s, [](const BreakEvent& e) { return e.pressure; });
+            }
+            if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0)
+            {
+                ctx.fail(tmp, "flush failed");
+            }
+        }
+        catch (...)
+        {
+            std::remove(tmp.c_str());
+            throw;
+        }
+    }
+    fsyncPath(tmp);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    {
+        std::remove(tmp.c_str());
+        ctx.fail(path, "cannot rename the temporary file into place");
+    }
+    fsyncPath(directoryOf(path));
+}
+
+
+void readState(World& w, const std::string& path)
+{
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const Context ctx{path};
+    if (::access(path.c_str(), R_OK) != 0)
+    {
+        ctx.fail(path, "no such file (or not readable)");
+    }
+    if (H5Fis_hdf5(path.c_str()) <= 0)
+    {
+        ctx.fail(path, "not an HDF5 file (corrupt or truncated)");
+    }
+    Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+    if (!file.valid())
+    {
+        ctx.fail(path, "cannot open (corrupt or truncated HDF5 file)");
+    }
+    const Reader root{ctx, file, ""};
+    if (root.attr<std::int32_t>("format") != 0x44454d53)
+    {
+        ctx.fail("@format", "not a bpmFoam DEM state");
+    }
+    const int version = root.attr<std::int32_t>("version");
+    if (version != stateFileVersion)
+    {
+        ctx.fail("@version", "layout version " + std::to_string(version)
+          + ", this build reads " + std::to_string(stateFileVersion));
+    }
+
+    // Read everything into a fresh world first: a failure leaves w unchanged
+    World n(w.contact_, w.bond_, w.integration_);
+
+    {
+        Handle g = openGroup(ctx, file, "parameters");
+        const Reader p{ctx, g, "/parameters"};
+        n.contact_.stiffness =
+            ContactParameters::Stiffness(p.attr<std::int32_t>("contactStiffness"));
+        n.contact_.modulus = p.d("contactModulus");
+        n.contact_.stiffnessRatio = p.d("contactStiffnessRatio");
+        n.contact_.friction = p.d("contactFriction");
+        n.bond_.modulus = p.d("bondModulus");
+        n.bond_.stiffnessRatio = p.d("bondStiffnessRatio");
+        n.bond_.radiusMultiplier = p.d("bondRadiusMultiplier");
+        n.bond_.tensileStrength = p.d("bondTensileStrength");
+        n.bond_.tensileStrengthStd = p.d("bondTensileStrengthStd");
+        n.bond_.cohesion = p.d("bondCohesion");
+        n.bond_.cohesionStd = p.d("bondCohesionStd");
+        n.bond_.frictionAngle = p.d("bondFrictionAngle");
+        n.bond_.gapTolerance = p.d("bondGapTolerance");
+        n.integration_.damping = p.d("damping");
+        n.integration_.safety = p.d("safety");
+        n.integration_.timeStep = p.d("fixedTimeStep");
+        n.integration_.skin = p.d("skin");
+        n.integration_.sortInterval = p.attr<std::int32_t>("sortInterval");
+        n.integration_.gravity = p.vec("gravity", 1)[0];
+    }
+
+    n.time_ = root.d("time");
+    n.dt_ = root.d("timeStep");
+    n.eventPressure_ = root.d("eventPressure");
+    n.nextId_ = root.i("nextId");
+    n.nBonds_ = std::size_t(root.i("nBonds"));
+    n.stats_.steps = root.attr<std::uint64_t>("steps");
+    n.stats_.rebuilds = root.attr<std::uint64_t>("rebuilds");
+    n.valid_ = root.b("valid");
+    n.sorted_ = root.b("sorted");
+    n.skin_ = root.d("skin");
+    n.maxDisplacement2_ = root.d("maxDisplacement2");
+    n.wallDisplacement_ = root.d("wallDisplacement");
+    {
+        const auto s = root.get<std::uint64_t>("rngState", 4);
+        n.random_.setState({s[0], s[1], s[2], s[3]});
+    }
+
+    {
+        Handle g = openGroup(ctx, file, "particles");
+        const Reader p{ctx, g, "/particles"};
+        Particles& P = n.p_;
+        P.id = p.get<std::int64_t>("id");
+        const std::size_t np = P.id.size();
+        P.x = p.vec("x", np);
+        P.v = p.vec("v", np);
+        P.w = p.vec("w", np);
+        P.f = p.vec("f", np);
+        P.m = p.vec("m", np);
+        P.fluidForce = p.vec("fluidForce", np);
+        P.fluidMoment = p.vec("fluidMoment", np);
+        P.radius = p.get<double>("radius", np);
+        P.mass = p.get<double>("mass", np);
+        P.invMass = p.get<double>("invMass", np);
+        P.invInertia = p.get<double>("invInertia", np);
+        P.kn = p.get<double>("kn", np);
+        P.ks = p.get<double>("ks", np);
+        P.fixity = p.get<std::uint8_t>("fixity", np);
+        P.symmetry = p.get<std::uint8_t>("symmetry", np);
+        n.x0_ = p.vec("x0");
+        if (n.valid_ && n.x0_.size() != np)
+        {
+            ctx.fail("/particles/x0", "expected one row per particle");
+        }
+    }
+    const auto np = std::int64_t(n.p_.size());
+    auto checkIndex = [&](const char* where, std::int64_t k, std::int64_t limit)
+    {
+        if (k < 0 || k >= limit)
+        {
+            ctx.fail(where, "index " + std::to_string(k) + " out of range");
+        }
+    };
+    {
+        Handle g = openGroup(ctx, file, "bonds");
+        const Reader p{ctx, g, "/bonds"};
+        const auto i = p.get<std::int32_t>("i");
+        const std::size_t nb = i.size();
+        const auto j = p.get<std::int32_t>("j", nb);
+        const auto alive = p.get<std::int32_t>("alive", nb);
+        const auto fs = p.vec("fs", nb);
+        const auto ms = p.vec("ms", nb);
+        const auto fn = p.get<double>("fn", nb);
+        const auto mn = p.get<double>("mn", nb);
+        const auto knA = p.get<double>("knA", nb);
+        const auto ksA = p.get<double>("ksA", nb);
+        const auto knI = p.get<double>("knI", nb);
+        const auto ksJ = p.get<double>("ksJ", nb);
+        const auto invArea = p.get<double>("invArea", nb);
+        const auto rbOverI = p.get<double>("rbOverI", nb);
+        const auto rbOverJ = p.get<double>("rbOverJ", nb);
+        const auto sigmaC = p.get<double>("sigmaC", nb);
+        const auto cohesion = p.get<double>("cohesion", nb);
+        const auto tanPhi = p.get<double>("tanPhi", nb);
+        n.bonds_.resize(nb);
+        for (std::size_t k = 0; k < nb; ++k)
+        {
+            checkIndex("/bonds/i", i[k], np);
+            checkIndex("/bonds/j", j[k], np);
+            models::Bond& b = n.bonds_[k];
+            b.i = i[k]; b.j = j[k]; b.alive = alive[k]; b.pad_ = 0;
+            b.fs = fs[k]; b.ms = ms[k]; b.fn = fn[k]; b.mn = mn[k];
+            b.knA = knA[k]; b.ksA = ksA[k]; b.knI = knI[k]; b.ksJ = ksJ[k];
+            b.invArea = invArea[k]; b.rbOverI = rbOverI[k]; b.rbOverJ = rbOverJ[k];
+            b.sigmaC = sigmaC[k]; b.cohesion = cohesion[k]; b.tanPhi = tanPhi[k];
+        }
+    }
+    {
+        Handle g = openGroup(ctx, file, "pairs");
+        const Reader p{ctx, g, "/pairs"};
+        const auto i = p.get<std::int32_t>("i");
+        const std::size_t nc = i.size();
+        const auto j = p.get<std::int32_t>("j", nc);
+        const auto bond = p.get<std::int32_t>("bond", nc);
+        const auto fs = p.vec("fs", nc);
+        n.pairs_.resize(nc);
+        for (std::size_t k = 0; k < nc; ++k)
+        {
+            checkIndex("/pairs/i", i[k], np);
+            checkIndex("/pairs/j", j[k], np);
+            if (bond[k] >= 0)
+            {
+                checkIndex("/pairs/bond", bond[k], std::int64_t(n.bonds_.size()));
+            }
+            n.pairs_[k] = Pair{i[k], j[k], bond[k], 0, fs[k]};
+        }
+    }
+    {
+        Handle g = openGroup(ctx, file, "walls");
+        const Reader p{ctx, g, "/walls"};
+        const auto point = p.vec("point");
+        const std::size_t nw = point.size();
+        const auto normal = p.vec("normal", nw);
+        const auto motion = p.get<std::int32_t>("motion", nw);
+        const auto velocity = p.vec("velocity", nw);
+        const auto friction = p.get<double>("friction", nw);
+        const auto targetStress = p.get<double>("targetStress", nw);
+        const auto gain = p.get<double>("gain", nw);
+        const auto maxSpeed = p.get<double>("maxSpeed", nw);
+        const auto area = p.get<double>("area", nw);
+        const auto a0 = p.get<std::int32_t>("spanA0", nw);
+        const auto a1 = p.get<std::int32_t>("spanA1", nw);
+        const auto b0 = p.get<std::int32_t>("spanB0", nw);
+        const auto b1 = p.get<std::int32_t>("spanB1", nw);
+        const auto force = p.vec("force", nw);
+        const auto normalForce = p.get<double>("normalForce", nw);
+        const auto stiffness = p.get<double>("stiffness", nw);
+        const auto stress = p.get<double>("stress", nw);
+        n.wallPoint0_ = p.vec("point0");
+        n.walls_.resize(nw);
+        for (std::size_t k = 0; k < nw; ++k)
+        {
+            Wall& W = n.walls_[k];
+            W.point = point[k]; W.normal = normal[k];
+            if (motion[k] < 0 || motion[k] > 2)
+            {
+                ctx.fail("/walls/motion", "unknown motion " + std::to_string(motion[k]));
+            }
+            W.motion = Wall::Motion(motion[k]);
+            W.velocity = velocity[k]; W.friction = friction[k];
+            W.targetStress = targetStress[k]; W.gain = gain[k];
+            W.maxSpeed = maxSpeed[k]; W.area = area[k];
+            W.spanA[0] = a0[k]; W.spanA[1] = a1[k];
+            W.spanB[0] = b0[k]; W.spanB[1] = b1[k];
+            for (const int s : {a0[k], a1[k], b0[k], b1[k]})
+            {
+                if (s >= std::int32_t(nw))
+                {
+                    ctx.fail("/walls/span", "wall index out of range");
+                }
+            }
+            W.force = force[k]; W.normalForce = normalForce[k];
+            W.stiffness = stiffness[k]; W.stress = stress[k];
+        }
+    }
+    {
+        Handle g = openGroup(ctx, file, "wallPairs");
+        const Reader p{ctx, g, "/wallPairs"};
+        const auto pi = p.get<std::int32_t>("particle");
+        const std::size_t nc = pi.size();
+        const auto wi = p.get<std::int32_t>("wall", nc);
+        const auto fs = p.vec("fs", nc);
+        n.wallPairs_.resize(nc);
+        for (std::size_t k = 0; k < nc; ++k)
+        {
+            checkIndex("/wallPairs/particle", pi[k], np);
+            checkIndex("/wallPairs/wall", wi[k], std::int64_t(n.walls_.size()));
+            n.wallPairs_[k] = WallPair{pi[k], wi[k], fs[k]};
+        }
+    }
+    {
+        Handle g = openGroup(ctx, file, "symmetryPlanes");
+        const Reader p{ctx, g, "/symmetryPlanes"};
+        const auto point = p.vec("point");
+        const auto normal = p.vec("normal", point.size());
+        n.symmetryPlanes_.resize(point.size());
+        for (std::size_t k = 0; k < point.size(); ++k)
+        {
+            n.symmetryPlanes_[k] = SymmetryPlane{point[k], normal[k]};
+        }
+    }
+    {
+        Handle g = openGroup(ctx, file, "breaks");
+        const Reader p{ctx, g, "/breaks"};
+        const auto t = p.get<double>("time");
+        const std::size_t ne = t.size();
+        const auto centre = p.vec("centre", ne);
+        const auto normal = p.vec("normal", ne);
+        const auto mode = p.get<std::uint8_t>("mode", ne);
+        const auto idA = p.get<std::int64_t>("idA", ne);
+        const auto idB = p.get<std::int64_t>("idB", ne);
+        const auto pressure = p.get<double>("pressure", ne);
+        n.breaks_.resize(ne);
+        for (std::size_t k = 0; k < ne; ++k)
+        {
+            n.breaks_[k] = BreakEvent
+            {
+                t[k], centre[k], normal[k], models::BreakMode(mode[k]),
+                idA[k], idB[k], pressure[k]
+            };
+        }
+    }
+
+    w = std::move(n);
+}
+
+} // namespace io
+} // namespace dem

@@ -1,0 +1,44 @@
+// StateFile: the whole DEM state in one HDF5 file (SPEC 2, State).
+//
+// Everything the next step depends on is written: particles (with the
+// Verlet reference positions), the pair list with shear history, bonds with
+// loads and strengths, wall contacts, walls, symmetry planes, break events,
+// parameters, time, step and rebuild counters and the RNG state. A state
+// read back continues bit for bit: N steps, write, read, M steps equals
+// N + M steps.
+//
+// Writes are atomic: a temporary file beside the target is written, flushed
+// and fsync'ed, then renamed over the target, so an interrupted write never
+// damages the last good state. Layout: doc/stateFile.md (readable with
+// h5dump or h5py).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace dem
+{
+
+class World;
+
+namespace io
+{
+
+//- A missing, unreadable or inconsistent state file; the message names the
+//  file and the dataset or attribute
+class StateFileError : public std::runtime_error
+{
+public:
+    using std::runtime_error::runtime_error;
+};
+
+//- Current layout version written to the root attribute "version"
+constexpr int stateFileVersion = 1;
+
+void writeState(const World& world, const std::string& path);
+
+//- Replace the whole state of world by the file's
+void readState(World& world, const std::string& path);
+
+} // namespace io
+} // namespace dem

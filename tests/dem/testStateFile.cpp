@@ -1,0 +1,169 @@
+// DEM state in HDF5: bit-for-bit restart, atomic writes, clean failures.
+#include "dem/Packing.hpp"
+#include "dem/World.hpp"
+#include "dem/io/StateFile.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
+using namespace dem;
+
+namespace
+{
+std::string tmpName(const char* tag)
+{
+    return "/tmp/bpmFoam-test-" + std::string(tag) + "-"
+         + std::to_string(::getpid()) + ".h5";
+}
+
+//- A bonded box under a moving platen and servo side walls, weak enough
+//  that bonds break, with frequent re-sorting (every state path exercised)
+World loadedBox()
+{
+    PackingParameters pp;
+    pp.nParticles = 600;
+    pp.rMin = 0.5e-3;
+    pp.rMax = 1.0e-3;
+    pp.modulus = 1e8;
+    pp.seed = 3;
+    pp.relaxSteps = 200;
+    const Packing pk = packBox(pp);
+    ContactParameters cp;
+    cp.modulus = 1e8;
+    cp.stiffnessRatio = 2.5;
+    cp.friction = 0.5;
+    BondParameters bp;
+    bp.modulus = 1e8;
+    bp.stiffnessRatio = 2.5;
+    bp.tensileStrength = 4e5;
+    bp.tensileStrengthStd = 1e5;
+    bp.cohesion = 4e5;
+    bp.cohesionStd = 1e5;
+    bp.gapTolerance = 0.05e-3;
+    IntegrationParameters ip;
+    ip.sortInterval = 2;
+    World world(cp, bp, ip, 3);
+    addPacking(world, pk, 2600, 0.1);
+    world.bondContacts();
+    for (int k = 0; k < 4; ++k)
+    {
+        world.walls()[k].motion = Wall::Motion::servo;
+        world.walls()[k].targetStress = 2e5;
+    }
+    world.walls()[5].motion = Wall::Motion::velocity;
+    world.walls()[5].velocity = {0, 0, -0.2};
+    world.addSymmetryPlane(SymmetryPlane{pk.lo, {1, 0, 0}});
+    world.setEventPressure(1.5e6);
+    return world;
+}
+
+std::vector<double> snapshot(const World& w)
+{
+    std::vector<double> s;
+    const Particles& P = w.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        s.push_back(double(P.id[i]));
+        for (const Vec3* a : {&P.x[i], &P.v[i], &P.w[i], &P.f[i], &P.m[i]})
+        {
+            s.push_back(a->x); s.push_back(a->y); s.push_back(a->z);
+        }
+    }
+    for (const models::Bond& b : w.bonds())
+    {
+        s.push_back(b.fn); s.push_back(b.mn); s.push_back(b.fs.x);
+        s.push_back(b.ms.y);
+    }
+    for (const Pair& c : w.pairs())
+    {
+        s.push_back(c.fs.x); s.push_back(c.fs.z);
+    }
+    for (const Wall& W : w.walls())
+    {
+        s.push_back(W.point.z); s.push_back(W.stress);
+    }
+    s.push_back(w.time());
+    s.push_back(double(w.breaks().size()));
+    s.push_back(double(w.statistics().rebuilds));
+    return s;
+}
+}
+
+TEST_CASE("state file: N steps, write, read, M steps equals N + M",
+          "[unit][state]")
+{
+    const std::uint64_t N = 1500, M = 1500;
+    World a = loadedBox();
+    a.run(N + M);
+
+    World b = loadedBox();
+    b.run(N);
+    const std::string file = tmpName("restart");
+    io::writeState(b, file);
+
+    World c(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+    io::readState(c, file);
+    CHECK(c.stepCount() == N);
+    c.run(M);
+
+    const auto sa = snapshot(a), sc = snapshot(c);
+    std::printf("restart: %zu breaks, %llu rebuilds, %zu values compared\n",
+        a.breaks().size(), (unsigned long long)a.statistics().rebuilds, sa.size());
+    REQUIRE(a.breaks().size() > 0);            // the path through breaks ran
+    REQUIRE(sa.size() == sc.size());
+    CHECK(std::memcmp(sa.data(), sc.data(), sa.size()*sizeof(double)) == 0);
+    // Break events (with the pressure) survive the round trip
+    REQUIRE(c.breaks().size() == a.breaks().size());
+    CHECK(c.breaks().front().pressure == 1.5e6);
+    CHECK(c.breaks().back().idB == a.breaks().back().idB);
+    std::remove(file.c_str());
+}
+
+TEST_CASE("state file: missing, corrupt and truncated files fail cleanly",
+          "[unit][state][errors]")
+{
+    World w = loadedBox();
+    w.run(10);
+    const std::string file = tmpName("corrupt");
+    io::writeState(w, file);
+
+    World target(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+    const std::string missing = file + ".absent";
+    CHECK_THROWS_WITH(io::readState(target, missing),
+                      Catch::Contains(missing) && Catch::Contains("no such file"));
+
+    // Garbage bytes
+    {
+        std::ofstream(file + ".garbage") << "this is not HDF5";
+        CHECK_THROWS_WITH(io::readState(target, file + ".garbage"),
+                          Catch::Contains("not an HDF5 file"));
+    }
+    // Truncated: keep the first half of a valid file
+    {
+        std::ifstream in(file, std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)),
+                          std::istreambuf_iterator<char>());
+        std::ofstream(file + ".half", std::ios::binary)
+            << bytes.substr(0, bytes.size()/2);
+        CHECK_THROWS_AS(io::readState(target, file + ".half"), io::StateFileError);
+    }
+    // A failed read leaves the target untouched
+    CHECK(target.particles().size() == 0);
+
+    // A write that cannot complete leaves the last good file intact
+    CHECK_THROWS_AS(io::writeState(w, "/nonexistent-dir/state.h5"),
+                    io::StateFileError);
+    World again(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+    io::readState(again, file);
+    CHECK(again.particles().size() == w.particles().size());
+
+    for (const char* ext : {"", ".garbage", ".half"})
+    {
+        std::remove((file + ext).c_str());
+    }
+}
