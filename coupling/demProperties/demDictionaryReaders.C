@@ -212,6 +212,8 @@ dem::IntegrationParameters Foam::bpm::readIntegrationParameters
     (
         dict.getOrDefault<vector>("gravity", toFoam(p.gravity))
     );
+    p.densityScaling =
+        dict.getOrDefault<bool>("densityScaling", p.densityScaling);
 
     const label sortInterval =
         dict.getOrDefault<label>("sortInterval", p.sortInterval);

@@ -186,3 +186,59 @@ TEST_CASE("impossible parameters are refused", "[unit][errors]")
     pp.rMax = 1e-3;
     CHECK_THROWS_AS(packBox(pp), std::invalid_argument);
 }
+
+TEST_CASE("density scaling: same quasi-static answer with a larger step",
+          "[physics][walls]")
+{
+    // A polydisperse bonded box (radius ratio 4) pressed by a servo platen
+    // to 1 MPa, other walls fixed; elastic (unbreakable bonds). The static
+    // equilibrium does not depend on the masses, so the platen's travel
+    // must agree; the scaled run may take a larger step.
+    PackingParameters pp;
+    pp.nParticles = 700;
+    pp.rMin = 0.25e-3;
+    pp.rMax = 1.0e-3;
+    pp.modulus = 1e8;
+    pp.seed = 9;
+    pp.relaxSteps = 300;
+    const Packing pk = packBox(pp);
+
+    auto travel = [&](bool scaling, double& dt, std::size_t& nScaled)
+    {
+        World world = bondedBox(pk, 9);
+        world.integration().densityScaling = scaling;
+        Wall& top = world.walls()[5];
+        top.motion = Wall::Motion::servo;
+        top.targetStress = 1e6;
+        top.maxSpeed = 0.05;
+        const double z0 = top.point.z;
+        // Same physical duration is not needed: run to rest
+        double prev = 0.0;
+        for (int block = 0; block < 400; ++block)
+        {
+            world.run(500);
+            const double d = z0 - world.walls()[5].point.z;
+            if (block > 5 && std::abs(d - prev) < 1e-5*d
+             && std::abs(world.walls()[5].stress/1e6 - 1) < 1e-3)
+            {
+                break;
+            }
+            prev = d;
+        }
+        dt = world.timeStep();
+        nScaled = world.nDensityScaled();
+        return z0 - world.walls()[5].point.z;
+    };
+    double dt0, dt1;
+    std::size_t n0, n1;
+    const double d0 = travel(false, dt0, n0);
+    const double d1 = travel(true, dt1, n1);
+    std::printf("density scaling: travel %.6g vs %.6g (rel %.3g), dt %.3g vs %.3g,"
+        " %zu particles scaled\n", d0, d1, d1/d0 - 1, dt0, dt1, n1);
+    CHECK(n0 == 0);
+    CHECK(n1 > 0);
+    CHECK(dt1 > 2.0*dt0);
+    // Frictional contacts make the static state weakly path dependent:
+    // allow 2 % between the two loading histories
+    CHECK(d1 == Approx(d0).epsilon(0.02));
+}

@@ -79,6 +79,14 @@ struct IntegrationParameters
     //- Body acceleration (gravity) [m/s^2], off by default
     Vec3 gravity{0.0, 0.0, 0.0};
 
+    //- Density scaling for quasi-static runs (PFC): each particle's inertial
+    //  mass and moment of inertia are raised just enough that the time step
+    //  (timeStep, or by default the critical step of the slowest particle
+    //  times safety) is stable for it. Gravity still uses the true mass.
+    //  Dynamics are not physical with it: use it for genesis, lab tests
+    //  and quasi-static loading only.
+    bool densityScaling = false;
+
     //- Re-sort particles along a space-filling curve every this many
     //  neighbour-list rebuilds (0: only at initialisation)
     int sortInterval = 20;

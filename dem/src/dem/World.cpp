@@ -590,7 +590,8 @@ void World::rebuild()
 
 void World::computeTimeStep()
 {
-    if (integration_.timeStep > 0)
+    const bool scaling = integration_.densityScaling;
+    if (integration_.timeStep > 0 && !scaling)
     {
         dt_ = integration_.timeStep;
         return;
@@ -637,6 +638,7 @@ void World::computeTimeStep()
         kr[c.p] += ks*R*R;
     }
     double dtMin = std::numeric_limits<double>::max();
+    double dtMax = 0.0;
     for (std::size_t i = 0; i < n; ++i)
     {
         const double R = p_.radius[i];
@@ -644,21 +646,46 @@ void World::computeTimeStep()
         const double kSelf = series
             ? 0.5*p_.kn[i] : models::contactNormalStiffness(R, R, contact_.modulus);
         const double ksSelf = series ? 0.5*p_.ks[i] : kSelf/contact_.stiffnessRatio;
+        kt[i] = std::max(kt[i], kSelf);
+        kr[i] = std::max(kr[i], ksSelf*R*R);
+        const double I = 0.4*p_.mass[i]*R*R;
         if (!(p_.fixity[i] & Fixity::fixVelocity))
         {
-            dtMin = std::min(dtMin, std::sqrt(p_.mass[i]/std::max(kt[i], kSelf)));
+            const double t = std::sqrt(p_.mass[i]/kt[i]);
+            dtMin = std::min(dtMin, t);
+            dtMax = std::max(dtMax, t);
         }
         if (!(p_.fixity[i] & Fixity::fixSpin))
         {
-            const double I = 1.0/p_.invInertia[i];
-            dtMin = std::min(dtMin, std::sqrt(I/std::max(kr[i], ksSelf*R*R)));
+            const double t = std::sqrt(I/kr[i]);
+            dtMin = std::min(dtMin, t);
+            dtMax = std::max(dtMax, t);
         }
     }
     if (dtMin == std::numeric_limits<double>::max())
     {
-        dtMin = 1.0;   // nothing moves freely
+        dtMin = dtMax = 1.0;   // nothing moves freely
     }
-    dt_ = integration_.safety*dtMin;
+    if (!scaling)
+    {
+        dt_ = integration_.safety*dtMin;
+        return;
+    }
+
+    // Density scaling: inertia raised to m' = k (dt/safety)^2 where needed
+    dt_ = integration_.timeStep > 0
+        ? integration_.timeStep : integration_.safety*dtMax;
+    const double c2 = (dt_/integration_.safety)*(dt_/integration_.safety);
+    nScaled_ = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const double R = p_.radius[i];
+        const double m = std::max(p_.mass[i], kt[i]*c2);
+        const double I = std::max(0.4*p_.mass[i]*R*R, kr[i]*c2);
+        nScaled_ += (m > p_.mass[i] || I > 0.4*p_.mass[i]*R*R);
+        p_.invMass[i] = 1.0/m;
+        p_.invInertia[i] = 1.0/I;
+    }
 }
 
 
@@ -979,7 +1006,7 @@ double World::kineticEnergy() const
     for (std::size_t i = 0; i < p_.size(); ++i)
     {
         e += 0.5*p_.mass[i]*norm2(p_.v[i])
-           + 0.5*norm2(p_.w[i])/p_.invInertia[i];
+           + 0.2*p_.mass[i]*p_.radius[i]*p_.radius[i]*norm2(p_.w[i]);
     }
     return e;
 }

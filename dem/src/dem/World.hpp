@@ -159,6 +159,9 @@ public:
     std::uint64_t stepCount() const { return stats_.steps; }
     std::size_t nBonds() const { return nBonds_; }
     std::size_t nContacts() const;
+
+    //- Particles whose inertia density scaling raised at the last rebuild
+    std::size_t nDensityScaled() const { return nScaled_; }
     double kineticEnergy() const;
     const WorldStatistics& statistics() const;
 
@@ -208,6 +211,7 @@ private:
     double eventPressure_ = 0.0;
     std::int64_t nextId_ = 0;
     std::size_t nBonds_ = 0;
+    std::size_t nScaled_ = 0;
     bool valid_ = false;
     bool sorted_ = false;
     mutable WorldStatistics stats_;

@@ -326,6 +326,8 @@ void writeState(const World& w, const std::string& path)
                 p.attr("fixedTimeStep", i.timeStep);
                 p.attr("skin", i.skin);
                 p.attr("sortInterval", std::int32_t(i.sortInterval));
+                p.attr("densityScaling", i.densityScaling);
+                p.attr("nDensityScaled", std::int64_t(w.nScaled_));
                 p.put("gravity", std::vector<Vec3>{i.gravity});
             }
             {
@@ -507,6 +509,8 @@ void readState(World& w, const std::string& path)
         n.integration_.timeStep = p.d("fixedTimeStep");
         n.integration_.skin = p.d("skin");
         n.integration_.sortInterval = p.attr<std::int32_t>("sortInterval");
+        n.integration_.densityScaling = p.b("densityScaling");
+        n.nScaled_ = std::size_t(p.i("nDensityScaled"));
         n.integration_.gravity = p.vec("gravity", 1)[0];
     }
 
