@@ -9,7 +9,8 @@
 // in a cell sized for large ones, and no large sphere scans the many small
 // cells it covers. Cells are hashed
 // (open addressing) so memory follows the particle count, not the box volume
-// in units of the smallest cell.
+// in units of the smallest cell; a level whose box holds few more cells than
+// particles (the coarse ones) uses a plain cell array instead.
 #pragma once
 
 #include "dem/Vec3.hpp"
@@ -59,6 +60,10 @@ private:
         std::vector<std::int32_t> members;    // particle indices by cell
         std::vector<Slot> table;              // hash of cell -> range
         std::uint64_t mask = 0;
+        // Dense levels (few empty cells): cell ranges by linear index
+        bool dense = false;
+        std::int64_t nx = 0, ny = 0, nz = 0;
+        std::vector<std::uint32_t> cellStart;
     };
 
     static std::uint64_t cellKey(std::int64_t cx, std::int64_t cy, std::int64_t cz)
@@ -72,7 +77,8 @@ private:
         k *= 0x9e3779b97f4a7c15ULL;
         return k ^ (k >> 29);
     }
-    const Slot* find(const Level& L, std::uint64_t key) const;
+    //- The cell's range of members; count 0 when empty
+    Slot find(const Level& L, std::uint64_t key) const;
 
     std::vector<Level> levels_;
     std::vector<std::int32_t> levelOf_;
