@@ -17,6 +17,7 @@ option(BPMFOAM_TESTS "Build the Catch2 tests" ON)
 add_library(dem SHARED
     src/dem/World.cpp
     src/dem/Packing.cpp
+    src/dem/Genesis.cpp
     src/dem/neighbour/NeighbourSearch.cpp
     src/dem/io/StateFile.cpp
 )

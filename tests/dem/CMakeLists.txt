@@ -8,6 +8,7 @@ add_executable(demTests
     testNeighbour.cpp
     testWorld.cpp
     testStateFile.cpp
+    testGenesis.cpp
 )
 target_include_directories(demTests PRIVATE ${CATCH2_INCLUDE_DIR})
 target_link_libraries(demTests PRIVATE dem)

@@ -1,0 +1,683 @@
+#include "dem/Genesis.hpp"
+#include "dem/World.hpp"
+#include "dem/models/LinearContact.hpp"
+#include "dem/neighbour/NeighbourSearch.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+namespace dem
+{
+
+namespace
+{
+constexpr double pi = 3.14159265358979323846;
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0)
+{
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+//- The two axes normal to a, in x, y, z order
+int transverseAxis(Axis a, int k)
+{
+    const int ax = int(a);
+    return k == 0 ? (ax == 0 ? 1 : 0) : (ax == 2 ? 1 : 2);
+}
+
+//- The box of the first six walls (dem::addPacking's order)
+void wallBox(const World& world, Vec3& lo, Vec3& hi)
+{
+    const std::vector<Wall>& W = world.walls();
+    if (W.size() < 6)
+    {
+        throw std::invalid_argument("dem::genesis: the world has no box walls");
+    }
+    lo = Vec3{W[0].point.x, W[2].point.y, W[4].point.z};
+    hi = Vec3{W[1].point.x, W[3].point.y, W[5].point.z};
+}
+
+double pairNormalStiffness(const World& world, std::int32_t i, std::int32_t j)
+{
+    const Particles& P = world.particles();
+    if (world.contactParameters().stiffness == ContactParameters::Stiffness::series)
+    {
+        return models::seriesStiffness(P.kn[i], P.kn[j]);
+    }
+    return models::contactNormalStiffness
+    (
+        P.radius[i], P.radius[j], world.contactParameters().modulus
+    );
+}
+
+double wallNormalStiffness(const World& world, std::int32_t i)
+{
+    const Particles& P = world.particles();
+    if (world.contactParameters().stiffness == ContactParameters::Stiffness::series)
+    {
+        return P.kn[i];
+    }
+    return models::contactNormalStiffness
+    (
+        P.radius[i], P.radius[i], world.contactParameters().modulus
+    );
+}
+
+//- Sum of |F_n| l over contacts, and the number and force sum of contacts
+struct ContactSums
+{
+    double fl = 0.0;
+    double fSum = 0.0;
+    std::size_t n = 0;
+};
+
+ContactSums contactSums(const World& world)
+{
+    const Particles& P = world.particles();
+    const std::vector<models::Bond>& bonds = world.bonds();
+    ContactSums s;
+    for (const Pair& c : world.pairs())
+    {
+        const double l = norm(P.x[c.j] - P.x[c.i]);
+        const double gap = l - P.radius[c.i] - P.radius[c.j];
+        double fn = 0.0;
+        if (gap < 0.0)
+        {
+            fn = -pairNormalStiffness(world, c.i, c.j)*gap;
+        }
+        if (c.bond >= 0 && bonds[c.bond].alive)
+        {
+            fn += bonds[c.bond].fn;
+        }
+        if (gap < 0.0 || (c.bond >= 0 && bonds[c.bond].alive))
+        {
+            s.fl += std::abs(fn)*l;
+            s.fSum += std::abs(fn);
+            ++s.n;
+        }
+    }
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        for (const Wall& W : world.walls())
+        {
+            const double gap = dot(P.x[i] - W.point, W.normal) - P.radius[i];
+            if (gap < 0.0)
+            {
+                const double fn = -wallNormalStiffness(world, std::int32_t(i))*gap;
+                s.fl += fn*(P.radius[i] + 0.5*gap);
+                s.fSum += fn;
+                ++s.n;
+            }
+        }
+    }
+    return s;
+}
+
+//- Index of each persistent id (ids of a fresh world are 0..n-1)
+std::vector<std::int32_t> indexById(const World& world)
+{
+    const Particles& P = world.particles();
+    std::vector<std::int32_t> index(P.size(), -1);
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        index.at(std::size_t(P.id[i])) = std::int32_t(i);
+    }
+    return index;
+}
+
+struct InstallResult
+{
+    std::uint64_t steps = 0;
+    bool converged = false;
+};
+
+//- Cycle until every servo wall is within tolerance of its stress and the
+//  assembly is in equilibrium (force ratio), or maxSteps
+InstallResult install(World& world, const InstallParameters& ip, bool servo)
+{
+    InstallResult r;
+    world.run(ip.minSteps);
+    r.steps += ip.minSteps;
+    for (;;)
+    {
+        bool ok = unbalancedForceRatio(world) < ip.forceRatio;
+        if (servo)
+        {
+            for (int k = 0; k < 6; ++k)
+            {
+                const double s = world.walls()[k].stress;
+                ok = ok && std::abs(s/ip.stress - 1.0) < ip.tolerance;
+            }
+        }
+        if (ok)
+        {
+            r.converged = true;
+            return r;
+        }
+        if (r.steps >= ip.maxSteps)
+        {
+            return r;
+        }
+        world.run(ip.checkInterval);
+        r.steps += ip.checkInterval;
+    }
+}
+
+std::string wallStressLine(const World& world)
+{
+    std::ostringstream os;
+    os.precision(4);
+    os << "wall stress [Pa]";
+    for (int k = 0; k < 6; ++k)
+    {
+        os << ' ' << world.walls()[k].stress;
+    }
+    return os.str();
+}
+
+} // namespace
+
+
+// ---- checks -----------------------------------------------------------------
+
+void checkBorehole
+(
+    const BoreholeParameters& hole, const Vec3& lo, const Vec3& hi
+)
+{
+    if (!hole.enabled)
+    {
+        return;
+    }
+    if (int(hole.axis) < 0 || int(hole.axis) > 2)
+    {
+        throw std::invalid_argument
+        (
+            "dem::genesis: borehole axis must be x, y or z"
+        );
+    }
+    if (!(hole.radius > 0))
+    {
+        throw std::invalid_argument("dem::genesis: borehole radius must be > 0");
+    }
+    for (int k = 0; k < 2; ++k)
+    {
+        const int a = transverseAxis(hole.axis, k);
+        if
+        (
+            !(hole.centre[k] - hole.radius > lo[a])
+         || !(hole.centre[k] + hole.radius < hi[a])
+        )
+        {
+            std::ostringstream os;
+            os << "dem::genesis: the borehole (centre " << hole.centre[k]
+               << ", radius " << hole.radius << " along coordinate " << a
+               << ") does not fit in the box [" << lo[a] << ", " << hi[a]
+               << "]";
+            throw std::invalid_argument(os.str());
+        }
+    }
+}
+
+
+void checkGenesisParameters(const GenesisParameters& params)
+{
+    const InstallParameters& ip = params.install;
+    auto require = [](bool ok, const char* what)
+    {
+        if (!ok)
+        {
+            throw std::invalid_argument(std::string("dem::genesis: ") + what);
+        }
+    };
+    require(ip.stress >= 0, "install stress must be >= 0");
+    require(ip.friction >= 0, "install friction must be >= 0");
+    require(ip.tolerance > 0, "install tolerance must be > 0");
+    require(ip.forceRatio > 0, "install force ratio must be > 0");
+    require(ip.maxSpeed > 0, "install maxSpeed must be > 0");
+    require(ip.checkInterval > 0, "install checkInterval must be > 0");
+    require(params.floaters.minContacts >= 0, "floater minContacts must be >= 0");
+    require(params.floaters.maxGrowth >= 0, "floater maxGrowth must be >= 0");
+    require(params.floaters.maxRounds >= 0, "floater maxRounds must be >= 0");
+    require(params.floaters.growthStep > 0, "floater growthStep must be > 0");
+    const Vec3 span = params.packing.hi - params.packing.lo;
+    if (span.x > 0 && span.y > 0 && span.z > 0)
+    {
+        checkBorehole(params.borehole, params.packing.lo, params.packing.hi);
+    }
+    else if (params.borehole.enabled)
+    {
+        require(params.borehole.radius > 0, "borehole radius must be > 0");
+    }
+}
+
+
+double axisDistance(const BoreholeParameters& hole, const Vec3& x)
+{
+    const double da = x[transverseAxis(hole.axis, 0)] - hole.centre[0];
+    const double db = x[transverseAxis(hole.axis, 1)] - hole.centre[1];
+    return std::sqrt(da*da + db*db);
+}
+
+
+// ---- measurements -----------------------------------------------------------
+
+std::vector<int> contactCounts(World& world, bool walls)
+{
+    const Particles& P = world.particles();
+    std::vector<int> count(P.size(), 0);
+    for (const Pair& c : world.pairs())
+    {
+        const double cut = P.radius[c.i] + P.radius[c.j];
+        if (norm2(P.x[c.j] - P.x[c.i]) < cut*cut)
+        {
+            ++count[c.i];
+            ++count[c.j];
+        }
+    }
+    if (walls)
+    {
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            for (const Wall& W : world.walls())
+            {
+                count[i] += dot(P.x[i] - W.point, W.normal) < P.radius[i];
+            }
+        }
+    }
+    return count;
+}
+
+
+std::size_t countFloating(World& world, int minContacts)
+{
+    const std::vector<int> count = contactCounts(world, true);
+    return std::size_t(std::count_if
+    (
+        count.begin(), count.end(), [=](int c) { return c < minContacts; }
+    ));
+}
+
+
+double loveWeberMeanStress(World& world)
+{
+    Vec3 lo, hi;
+    wallBox(world, lo, hi);
+    const Vec3 span = hi - lo;
+    const double V = span.x*span.y*span.z;
+    return contactSums(world).fl/(3.0*V);
+}
+
+
+double unbalancedForceRatio(World& world)
+{
+    const Particles& P = world.particles();
+    const ContactSums s = contactSums(world);
+    if (s.n == 0 || !(s.fSum > 0) || P.size() == 0)
+    {
+        return std::numeric_limits<double>::infinity();
+    }
+    double fu = 0.0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        fu += norm(P.f[i] + P.fluidForce[i]);
+    }
+    return (fu/double(P.size()))/(s.fSum/double(s.n));
+}
+
+
+// ---- genesis ----------------------------------------------------------------
+
+World generateSample
+(
+    const GenesisParameters& params,
+    GenesisReport& report,
+    const GenesisLog& log
+)
+{
+    checkGenesisParameters(params);
+    auto say = [&](const std::string& s) { if (log) { log(s); } };
+    std::ostringstream os;
+    os.precision(6);
+    auto flush = [&]() { say(os.str()); os.str(""); };
+
+    report = GenesisReport();
+    const auto t0 = Clock::now();
+
+    // ---- 1 pack --------------------------------------------------------------
+    const Packing pk = packBox(params.packing);
+    report.nPacked = pk.x.size();
+    report.packingPorosity = pk.porosity;
+    report.packSeconds = secondsSince(t0);
+    os << "pack: " << pk.x.size() << " particles, porosity " << pk.porosity
+       << " in (" << pk.lo.x << ' ' << pk.lo.y << ' ' << pk.lo.z << ") ("
+       << pk.hi.x << ' ' << pk.hi.y << ' ' << pk.hi.z << "), "
+       << report.packSeconds << " s";
+    flush();
+    checkBorehole(params.borehole, pk.lo, pk.hi);
+
+    // ---- 2 install: unbonded, installation friction, quasi-static --------------
+    const auto t1 = Clock::now();
+    ContactParameters installContact = params.contact;
+    installContact.friction = params.install.friction;
+    IntegrationParameters installIntegration = params.integration;
+    installIntegration.damping = 0.7;
+    installIntegration.gravity = Vec3{0, 0, 0};
+    // Quasi-static: inertia raised so every particle is stable at the
+    // slowest one's step; the end state does not depend on the masses
+    installIntegration.densityScaling = true;
+    World w(installContact, params.bond, installIntegration, params.seed);
+    addPacking(w, pk, params.packing.density, 0.0);
+    const bool series =
+        params.contact.stiffness == ContactParameters::Stiffness::series;
+    if (series)
+    {
+        for (std::size_t i = 0; i < w.particles().size(); ++i)
+        {
+            w.setParticleStiffness
+            (
+                std::int32_t(i), params.particleKn, params.particleKs
+            );
+        }
+    }
+    const bool servo = params.install.stress > 0;
+    if (servo)
+    {
+        for (int k = 0; k < 6; ++k)
+        {
+            Wall& W = w.walls()[k];
+            W.motion = Wall::Motion::servo;
+            W.targetStress = params.install.stress;
+            W.maxSpeed = params.install.maxSpeed;
+            W.gain = 0.0;
+        }
+    }
+    w.initialise();
+    os << "packed: " << wallStressLine(w) << ", "
+       << countFloating(w, 3) << " with < 3 contacts";
+    flush();
+
+    InstallResult ir = install(w, params.install, servo);
+    report.installSteps += ir.steps;
+    report.installConverged = ir.converged;
+    os << "install: " << (servo ? "servo walls" : "fixed walls") << ", "
+       << ir.steps << " steps, " << (ir.converged ? "converged" : "NOT converged")
+       << ", force ratio " << unbalancedForceRatio(w) << ", " << wallStressLine(w);
+    flush();
+
+    // ---- 3 floaters ----------------------------------------------------------
+    const int nf =
+        params.floaters.minContacts > 0 ? params.floaters.minContacts : 3;
+    std::vector<char> grown(pk.x.size(), 0);
+
+    // Grow every floater into its k-th nearest particle neighbour (k = nf
+    // less its wall contacts) by the mean contact overlap, by at most one
+    // growth step and up to the cap. Returns the number grown.
+    auto growFloaters = [&](std::size_t& nFloaters) -> std::size_t
+    {
+        Particles& P = w.particles();
+        const std::vector<int> count = contactCounts(w, true);
+        const std::size_t n = P.size();
+        std::vector<std::int32_t> slot(n, -1);
+        std::vector<std::int32_t> floaters;
+        double rMaxNow = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            rMaxNow = std::max(rMaxNow, P.radius[i]);
+            if (count[i] < nf)
+            {
+                slot[i] = std::int32_t(floaters.size());
+                floaters.push_back(std::int32_t(i));
+            }
+        }
+        nFloaters = floaters.size();
+
+        // Gaps to every neighbour within reach of one growth step
+        std::vector<std::uint64_t> keys;
+        NeighbourSearch search;
+        const double reach = params.floaters.growthStep*rMaxNow;
+        search.build(P.x, P.radius, reach + 1e-12, keys);
+        std::vector<std::vector<double>> gaps(floaters.size());
+        double overlapSum = 0.0;
+        std::size_t nOverlap = 0;
+        for (const std::uint64_t key : keys)
+        {
+            const auto i = std::int32_t(key >> 32);
+            const auto j = std::int32_t(key & 0xffffffffULL);
+            const double gap = norm(P.x[j] - P.x[i]) - P.radius[i] - P.radius[j];
+            if (gap < 0.0)
+            {
+                overlapSum -= gap;
+                ++nOverlap;
+            }
+            if (slot[i] >= 0) { gaps[slot[i]].push_back(gap); }
+            if (slot[j] >= 0) { gaps[slot[j]].push_back(gap); }
+        }
+        const double overlap = nOverlap ? overlapSum/double(nOverlap) : 0.0;
+
+        std::size_t nGrownNow = 0;
+        for (std::size_t f = 0; f < floaters.size(); ++f)
+        {
+            const std::int32_t i = floaters[f];
+            const double r = P.radius[i];
+            const double r0 = pk.radius[std::size_t(P.id[i])];
+            const double rCap = r0*(1.0 + params.floaters.maxGrowth);
+            double target = r + params.floaters.growthStep*r0;
+            std::vector<double>& g = gaps[f];
+            const int nTouch = int(std::count_if
+            (
+                g.begin(), g.end(), [](double x) { return x < 0.0; }
+            ));
+            const int k = nf - (count[i] - nTouch);
+            if (k >= 1 && g.size() >= std::size_t(k))
+            {
+                std::nth_element(g.begin(), g.begin() + (k - 1), g.end());
+                target = std::min(target, r + std::max(0.0, g[k - 1]) + overlap);
+            }
+            target = std::min(target, rCap);
+            if (target > r)
+            {
+                w.setRadius(i, target);
+                grown[std::size_t(P.id[i])] = 1;
+                ++nGrownNow;
+            }
+        }
+        w.initialise();
+        return nGrownNow;
+    };
+
+    // A round: grow the floaters with the walls held (a servo would answer
+    // each local stress rise by opening the box and loosening the whole
+    // packing), relax to equilibrium, install the stress again, count
+    auto setServo = [&](bool on)
+    {
+        for (int k = 0; k < 6; ++k)
+        {
+            Wall& W = w.walls()[k];
+            W.motion = on ? Wall::Motion::servo : Wall::Motion::fixed;
+            W.velocity = Vec3{0, 0, 0};
+        }
+    };
+    report.nFloatingInitial = countFloating(w, nf);
+    report.nFloating = report.nFloatingInitial;
+
+    // Contacts open and close as each re-installation settles, so the count
+    // does not fall monotonically: the installed state with the fewest
+    // floaters is kept (every one of them is an installed equilibrium)
+    struct Best
+    {
+        World world;
+        std::vector<char> grown;
+        std::size_t nFloating;
+        bool converged;
+        int round;
+    };
+    std::unique_ptr<Best> best;
+
+    int round = 0;
+    while
+    (
+        params.floaters.minContacts > 0 && report.nFloating > 0
+     && round < params.floaters.maxRounds
+    )
+    {
+        ++round;
+        std::size_t nFloaters = 0;
+        const std::size_t nGrownNow = growFloaters(nFloaters);
+        setServo(false);
+        const InstallResult relax = install(w, params.install, false);
+        setServo(servo);
+        ir = install(w, params.install, servo);
+        report.installSteps += relax.steps + ir.steps;
+        report.installConverged = ir.converged;
+        report.nFloating = countFloating(w, nf);
+        os << "floaters: round " << round << ": " << nFloaters << " with < "
+           << nf << " contacts, " << nGrownNow << " grown, "
+           << relax.steps + ir.steps << " steps; " << report.nFloating
+           << " left";
+        flush();
+        if (ir.converged && (!best || report.nFloating < best->nFloating))
+        {
+            best.reset(new Best{w, grown, report.nFloating, ir.converged, round});
+        }
+        if (nGrownNow == 0)
+        {
+            break;   // every floater at its cap
+        }
+    }
+    report.floaterRounds = round;
+    if (best && best->nFloating < report.nFloating)
+    {
+        w = std::move(best->world);
+        grown.swap(best->grown);
+        report.nFloating = best->nFloating;
+        report.installConverged = best->converged;
+        os << "floaters: kept the state of round " << best->round << " ("
+           << report.nFloating << " floating)";
+        flush();
+    }
+    for (std::size_t i = 0; i < w.particles().size(); ++i)
+    {
+        const Particles& P = w.particles();
+        const std::size_t id = std::size_t(P.id[i]);
+        report.maxGrowth =
+            std::max(report.maxGrowth, P.radius[i]/pk.radius[id] - 1.0);
+    }
+    report.nGrown = std::size_t(std::count(grown.begin(), grown.end(), char(1)));
+
+    // Locked-in stress of the installed assembly
+    for (int k = 0; k < 6; ++k)
+    {
+        report.wallStress[k] = w.walls()[k].stress;
+        report.meanWallStress += w.walls()[k].stress/6.0;
+    }
+    report.particleStress = loveWeberMeanStress(w);
+    {
+        Vec3 lo, hi;
+        wallBox(w, lo, hi);
+        const Vec3 span = hi - lo;
+        double vp = 0.0;
+        for (const double r : w.particles().radius)
+        {
+            vp += 4.0/3.0*pi*r*r*r;
+        }
+        report.installedPorosity = 1.0 - vp/(span.x*span.y*span.z);
+    }
+    report.forceRatio = unbalancedForceRatio(w);
+    report.installSeconds = secondsSince(t1);
+    os << "installed: porosity " << report.installedPorosity
+       << ", mean wall stress " << report.meanWallStress
+       << " Pa, Love-Weber mean stress " << report.particleStress << " Pa, "
+       << report.nFloating << " floating, " << report.installSeconds << " s";
+    flush();
+
+    // ---- 4 borehole, 5 bond ----------------------------------------------------
+    Packing sample;
+    wallBox(w, sample.lo, sample.hi);
+    checkBorehole(params.borehole, sample.lo, sample.hi);
+    const std::vector<std::int32_t> index = indexById(w);
+    for (const std::int32_t i : index)
+    {
+        const Particles& P = w.particles();
+        if
+        (
+            params.borehole.enabled
+         && axisDistance(params.borehole, P.x[i])
+          < params.borehole.radius + P.radius[i]
+        )
+        {
+            ++report.nDeleted;
+            continue;
+        }
+        sample.x.push_back(P.x[i]);
+        sample.radius.push_back(P.radius[i]);
+    }
+    if (sample.x.empty())
+    {
+        throw std::invalid_argument
+        (
+            "dem::genesis: the borehole deleted every particle"
+        );
+    }
+
+    // The sample at rest (the installation's velocities belong to scaled
+    // masses), with the true density and the case's contact model
+    World out(params.contact, params.bond, params.integration, params.seed);
+    addPacking(out, sample, params.packing.density, params.wallFriction);
+    if (series)
+    {
+        for (std::size_t k = 0; k < out.particles().size(); ++k)
+        {
+            out.setParticleStiffness
+            (
+                std::int32_t(k), params.particleKn, params.particleKs
+            );
+        }
+    }
+    out.initialise();
+    report.nBonds = out.bondContacts();
+    out.initialise();
+
+    // ---- report ----------------------------------------------------------------
+    const Particles& P = out.particles();
+    report.nParticles = P.size();
+    report.lo = sample.lo;
+    report.hi = sample.hi;
+    const Vec3 span = sample.hi - sample.lo;
+    report.boxVolume = span.x*span.y*span.z;
+    if (params.borehole.enabled)
+    {
+        report.holeVolume = pi*params.borehole.radius*params.borehole.radius
+                           *span[int(params.borehole.axis)];
+    }
+    for (const double r : P.radius)
+    {
+        report.particleVolume += 4.0/3.0*pi*r*r*r;
+    }
+    report.porosity =
+        1.0 - report.particleVolume/(report.boxVolume - report.holeVolume);
+    report.nContacts = out.nContacts();
+    report.nBonds = out.nBonds();
+    report.coordination = 2.0*double(report.nContacts)/double(P.size());
+    report.bondsPerParticle = 2.0*double(report.nBonds)/double(P.size());
+    report.nFloatingFinal = countFloating(out, nf);
+    report.totalSeconds = secondsSince(t0);
+
+    os << "sample: " << report.nParticles << " particles (" << report.nDeleted
+       << " deleted for the borehole), porosity " << report.porosity
+       << ", coordination " << report.coordination << ", "
+       << report.nBonds << " bonds (" << report.bondsPerParticle
+       << " per particle), " << report.nFloatingFinal << " with < " << nf
+       << " contacts, " << report.totalSeconds << " s";
+    flush();
+    return out;
+}
+
+} // namespace dem

@@ -1,0 +1,336 @@
+// Sample genesis (dem::generateSample, SPEC 3): determinism, porosity,
+// coordination, borehole, floating particles, locked-in stress.
+#include "dem/Genesis.hpp"
+#include "dem/Packing.hpp"
+#include "dem/World.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace dem;
+
+namespace
+{
+
+//- A small box with the case-test material (tests/cases/generateSample):
+//  radii uniform in [0.5, 1] mm, installation at 0.1 MPa
+GenesisParameters smallSample(std::uint64_t seed, double side)
+{
+    GenesisParameters gp;
+    gp.packing.lo = {0, 0, 0};
+    gp.packing.hi = {side, side, side};
+    gp.packing.rMin = 0.5e-3;
+    gp.packing.rMax = 1.0e-3;
+    gp.packing.porosity = 0.4;
+    gp.packing.density = 2600;
+    gp.packing.modulus = 1e8;
+    gp.packing.relaxSteps = 200;
+    gp.packing.seed = seed;
+    gp.seed = seed;
+    gp.contact.modulus = 1e9;
+    gp.contact.stiffnessRatio = 2.5;
+    gp.contact.friction = 0.5;
+    gp.bond.modulus = 1e9;
+    gp.bond.stiffnessRatio = 2.5;
+    gp.bond.tensileStrength = 5e6;
+    gp.bond.tensileStrengthStd = 1e6;
+    gp.bond.cohesion = 5e6;
+    gp.bond.cohesionStd = 1e6;
+    gp.bond.gapTolerance = 1e-5;
+    gp.install.stress = 1e5;
+    return gp;
+}
+
+//- The physics tests share one sample (~750 particles with a borehole)
+struct SharedSample
+{
+    GenesisParameters params;
+    GenesisReport report;
+    World world;
+
+    SharedSample()
+    :
+        params(withHole(smallSample(11, 0.013))),
+        report(),
+        world(generateSample(params, report))
+    {
+        std::printf
+        (
+            "genesis: %zu particles (%zu packed, %zu deleted), porosity %.4f"
+            " (packed %.4f), coordination %.3f, bonds/particle %.3f,\n"
+            "         mean wall stress %.6g Pa, Love-Weber %.6g Pa,"
+            " floating %zu -> %zu (final %zu, grown %zu, max %.3f),"
+            " %llu install steps, %.2f s\n",
+            report.nParticles, report.nPacked, report.nDeleted,
+            report.porosity, report.packingPorosity, report.coordination,
+            report.bondsPerParticle, report.meanWallStress,
+            report.particleStress, report.nFloatingInitial,
+            report.nFloating, report.nFloatingFinal, report.nGrown,
+            report.maxGrowth, (unsigned long long)report.installSteps,
+            report.totalSeconds
+        );
+    }
+
+    static GenesisParameters withHole(GenesisParameters gp)
+    {
+        gp.borehole.enabled = true;
+        gp.borehole.axis = Axis::z;
+        gp.borehole.centre[0] = 0.0065;
+        gp.borehole.centre[1] = 0.0060;
+        gp.borehole.radius = 1.5e-3;
+        return gp;
+    }
+};
+
+SharedSample& shared()
+{
+    static SharedSample s;
+    return s;
+}
+
+} // namespace
+
+
+TEST_CASE("genesis: same seed gives the same sample bit for bit",
+          "[unit][genesis]")
+{
+    auto fingerprint = [](std::uint64_t seed)
+    {
+        GenesisParameters gp = smallSample(seed, 0.009);
+        gp.borehole.enabled = true;
+        gp.borehole.axis = Axis::x;
+        gp.borehole.centre[0] = 0.0045;
+        gp.borehole.centre[1] = 0.004;
+        gp.borehole.radius = 1e-3;
+        GenesisReport r;
+        const World w = generateSample(gp, r);
+        std::vector<double> out;
+        const Particles& P = w.particles();
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            out.push_back(double(P.id[i]));
+            out.push_back(P.x[i].x);
+            out.push_back(P.x[i].y);
+            out.push_back(P.x[i].z);
+            out.push_back(P.v[i].z);
+            out.push_back(P.radius[i]);
+        }
+        for (const models::Bond& b : w.bonds())
+        {
+            out.push_back(double(b.i));
+            out.push_back(double(b.j));
+            out.push_back(b.sigmaC);
+            out.push_back(b.cohesion);
+        }
+        for (const Wall& W : w.walls())
+        {
+            out.push_back(W.point.x + W.point.y + W.point.z);
+            out.push_back(W.stress);
+        }
+        out.push_back(r.porosity);
+        out.push_back(r.particleStress);
+        return out;
+    };
+    const std::vector<double> a = fingerprint(5), b = fingerprint(5);
+    REQUIRE(a.size() == b.size());
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < a.size(); ++k)
+    {
+        differ += (a[k] != b[k]);   // exact: bit for bit
+    }
+    CHECK(differ == 0);
+    CHECK(fingerprint(6) != a);
+}
+
+
+TEST_CASE("genesis: bad parameters are refused before any work",
+          "[unit][genesis]")
+{
+    GenesisParameters gp = smallSample(1, 0.01);
+    GenesisReport r;
+    gp.borehole.enabled = true;
+    gp.borehole.axis = Axis::y;
+    gp.borehole.centre[0] = 0.005;
+    gp.borehole.centre[1] = 0.005;
+
+    gp.borehole.radius = 0.0;
+    CHECK_THROWS_AS(generateSample(gp, r), std::invalid_argument);
+    gp.borehole.radius = 0.006;       // wider than the box
+    CHECK_THROWS_AS(generateSample(gp, r), std::invalid_argument);
+    gp.borehole.radius = 0.002;
+    gp.borehole.centre[1] = 0.0095;   // pokes out of z = 0.01
+    CHECK_THROWS_AS(generateSample(gp, r), std::invalid_argument);
+    gp.borehole.centre[1] = 0.005;
+    gp.install.stress = -1.0;
+    CHECK_THROWS_AS(generateSample(gp, r), std::invalid_argument);
+
+    // y axis: the centre is (x z)
+    BoreholeParameters h;
+    h.enabled = true;
+    h.axis = Axis::y;
+    h.centre[0] = 1.0;
+    h.centre[1] = 2.0;
+    h.radius = 0.5;
+    CHECK(axisDistance(h, Vec3{1.0, 7.0, 2.0}) == 0.0);
+    CHECK(axisDistance(h, Vec3{4.0, -3.0, 6.0}) == Approx(5.0).epsilon(1e-15));
+}
+
+
+TEST_CASE("genesis: Love-Weber mean stress of a compressed cubic lattice",
+          "[unit][genesis]")
+{
+    // N^3 equal spheres on a simple cubic lattice of spacing a = 2R - d,
+    // in equilibrium in a box whose walls overlap the outer spheres by d
+    // (box side L = N a - d): every contact carries F = kn d. Pair branch
+    // vectors are a long, wall arms R - d/2 = a/2, so
+    // sum F l = 3 N^2 F a [(N - 1) + 2/2] = 3 N^3 F a and p = N^3 F a/L^3,
+    // while each wall carries N^2 F/L^2: they differ by N a/L - 1 = d/L,
+    // the contact point sitting d/2 beyond the wall plane (~1e-4 here).
+    const int N = 4;
+    const double R = 1e-3, d = 1e-6, a = 2*R - d, L = N*a - d;
+    ContactParameters cp;
+    cp.modulus = 1e9;
+    cp.friction = 0.0;
+    World w(cp, BondParameters{}, IntegrationParameters{});
+    Packing pk;
+    for (int i = 0; i < N; ++i)
+        for (int j = 0; j < N; ++j)
+            for (int k = 0; k < N; ++k)
+            {
+                pk.x.push_back(Vec3{R - d + i*a, R - d + j*a, R - d + k*a});
+                pk.radius.push_back(R);
+            }
+    pk.lo = {0, 0, 0};
+    pk.hi = {L, L, L};
+    addPacking(w, pk, 2600);
+    w.initialise();
+    const double F = 2*R*cp.modulus*d;
+    const double p = loveWeberMeanStress(w);
+    std::printf("lattice: Love-Weber %.10g Pa (exact %.10g), wall %.10g Pa"
+        " (exact %.10g), force ratio %.3g\n", p, N*N*N*F*a/(L*L*L),
+        w.walls()[0].stress, N*N*F/(L*L), unbalancedForceRatio(w));
+    // Round-off only: sums of 3 N^2 (N + 1) terms of one size
+    CHECK(p == Approx(N*N*N*F*a/(L*L*L)).epsilon(1e-9));
+    for (const Wall& W : w.walls())
+    {
+        CHECK(W.stress == Approx(N*N*F/(L*L)).epsilon(1e-9));
+    }
+    CHECK(p == Approx(w.walls()[0].stress).epsilon(2*d/L));
+    CHECK(unbalancedForceRatio(w) < 1e-6);   // in equilibrium
+    // Contacts: every sphere has 6, walls counted; a corner 3 without
+    CHECK(contactCounts(w, false)[w.indexOf(0)] == 3);
+    CHECK(contactCounts(w, true)[w.indexOf(0)] == 6);
+    CHECK(countFloating(w, 6) == 0);
+    CHECK(countFloating(w, 7) == std::size_t(N*N*N));
+}
+
+
+TEST_CASE("genesis: porosity near the target", "[physics][genesis]")
+{
+    SharedSample& s = shared();
+    const GenesisReport& r = s.report;
+    const double target = s.params.packing.porosity;
+    // Radii are drawn until their volume fills the box to the target, so
+    // the packing is within one particle volume (1/N ~ 0.15 %) of it.
+    CHECK(r.packingPorosity == Approx(target).margin(0.002));
+    // The installation relaxes the packing to the jamming porosity of
+    // frictionless spheres in this box: ~0.36 in the bulk (radii uniform in
+    // [R, 2R]) but looser in the layer along the walls, 0.41-0.42 for the
+    // whole of a 9-diameter box (measured over seeds). Tolerance 0.03.
+    CHECK(r.installedPorosity == Approx(target).margin(0.03));
+    CHECK(r.installConverged);
+    // Deleting the particles that intersect the hole (centre within
+    // R_h + r) empties, on average, the cylinder of radius R_h + r_v, r_v
+    // the volume-weighted mean radius (4/5 (b^5 - a^5)/(b^4 - a^4) for radii
+    // uniform in [a, b]): with n the installed porosity,
+    //   1 - n' = (1 - n)(V - pi (R_h + r_v)^2 L)/(V - pi R_h^2 L).
+    // The cylinder lies mostly in the denser bulk while n averages in the
+    // loose wall layers, so more is deleted than the model says: measured
+    // 0.001-0.01 above it. Bounds [-0.005, +0.02].
+    const BoreholeParameters& h = s.params.borehole;
+    const double L = r.hi.z - r.lo.z;
+    const double a = s.params.packing.rMin, b = s.params.packing.rMax;
+    const double rv = 0.8*(std::pow(b, 5) - std::pow(a, 5))
+                     /(std::pow(b, 4) - std::pow(a, 4));
+    const double Rv = h.radius + rv;
+    const double model = 1.0 - (1.0 - r.installedPorosity)
+       *(r.boxVolume - M_PI*Rv*Rv*L)/(r.boxVolume - r.holeVolume);
+    std::printf("porosity: installed %.4f, with the hole %.4f (model %.4f)\n",
+        r.installedPorosity, r.porosity, model);
+    CHECK(r.porosity > model - 0.005);
+    CHECK(r.porosity < model + 0.02);
+}
+
+
+TEST_CASE("genesis: mean coordination number of the installed sample",
+          "[physics][genesis]")
+{
+    const GenesisReport& r = shared().report;
+    // Frictionless spheres jam isostatic: Z = 2d = 6 on the force-bearing
+    // backbone (O'Hern et al. 2003, doi:10.1103/PhysRevE.68.011306), plus
+    // an excess ~ sqrt(compression) that is < 0.1 at sigma/Ec = 1e-4.
+    // Floaters, and the particles at the walls and at the borehole (a
+    // third of this box, their wall contacts not counted) lower the mean
+    // (measured 4.6-4.8): bounds [4, 6].
+    CHECK(r.coordination > 4.0);
+    CHECK(r.coordination < 6.0);
+    // Every contact is bonded; gapTolerance > 0 also bonds near contacts
+    CHECK(r.bondsPerParticle >= r.coordination);
+}
+
+
+TEST_CASE("genesis: no particle in the borehole", "[physics][genesis]")
+{
+    SharedSample& s = shared();
+    const Particles& P = s.world.particles();
+    const BoreholeParameters& h = s.params.borehole;
+    std::size_t inside = 0, intersecting = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        const double rho = axisDistance(h, P.x[i]);
+        inside += (rho < h.radius);
+        intersecting += (rho < h.radius + P.radius[i]);
+    }
+    CHECK(inside == 0);
+    CHECK(intersecting == 0);
+    CHECK(s.report.nDeleted > 0);
+    CHECK(s.report.nParticles + s.report.nDeleted == s.report.nPacked);
+}
+
+
+TEST_CASE("genesis: floating particles after elimination",
+          "[physics][genesis]")
+{
+    SharedSample& s = shared();
+    const GenesisReport& r = s.report;
+    // Installed at sigma/Ec = 1e-4, contact overlaps are ~1e-4 R and a
+    // tiny rearrangement opens one, so each re-installation turns a few
+    // particles into floaters again: elimination brings ~10 % down to
+    // 1-3 % (measured over seeds). Bounds: at most 5 % of the particles
+    // and half the count before elimination; no particle grown past its cap.
+    CHECK(2*r.nFloating <= r.nFloatingInitial);
+    CHECK(double(r.nFloating) <= 0.05*double(r.nPacked));
+    CHECK(r.maxGrowth <= s.params.floaters.maxGrowth + 1e-12);
+    CHECK(r.nGrown > 0);
+}
+
+
+TEST_CASE("genesis: locked-in stress equals the installation stress",
+          "[physics][genesis]")
+{
+    SharedSample& s = shared();
+    const GenesisReport& r = s.report;
+    // The installation stops with every wall within tolerance (1 %)
+    for (int k = 0; k < 6; ++k)
+    {
+        CHECK(r.wallStress[k]
+           == Approx(s.params.install.stress).epsilon(s.params.install.tolerance));
+    }
+    // In equilibrium the Love-Weber mean over all contacts (walls included)
+    // equals the mean boundary stress (exact for the lattice above); the
+    // residual unbalanced force (ratio < 5 %) makes the difference: 2 %
+    CHECK(r.particleStress == Approx(r.meanWallStress).epsilon(0.02));
+    CHECK(r.forceRatio < s.params.install.forceRatio);
+}
