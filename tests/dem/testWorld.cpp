@@ -242,3 +242,58 @@ TEST_CASE("density scaling: same quasi-static answer with a larger step",
     // allow 2 % between the two loading histories
     CHECK(d1 == Approx(d0).epsilon(0.02));
 }
+
+TEST_CASE("removing particles keeps the rest, their bonds and history",
+          "[unit][remove]")
+{
+    const Packing pk = smallBox(4);
+    World world = bondedBox(pk, 4);
+    Wall& top = world.walls()[5];
+    top.motion = Wall::Motion::velocity;
+    top.velocity = {0, 0, -0.05};
+    world.run(200);
+    const std::size_t n0 = world.particles().size();
+    const std::size_t b0 = world.nBonds();
+
+    // Remove every particle whose id is a multiple of 7
+    std::vector<std::int32_t> drop;
+    const Particles& P = world.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (P.id[i] % 7 == 0)
+        {
+            drop.push_back(std::int32_t(i));
+        }
+    }
+    // Expected survivors: bonds between kept particles, with their loads
+    std::vector<std::pair<std::int64_t, std::int64_t>> kept;
+    std::vector<double> keptFn;
+    for (const models::Bond& b : world.bonds())
+    {
+        if (b.alive && P.id[b.i] % 7 && P.id[b.j] % 7)
+        {
+            kept.push_back({P.id[b.i], P.id[b.j]});
+            keptFn.push_back(b.fn);
+        }
+    }
+    REQUIRE(world.removeParticles(drop) == drop.size());
+    CHECK(world.particles().size() == n0 - drop.size());
+    CHECK(world.nBonds() == kept.size());
+    CHECK(world.nBonds() < b0);
+    CHECK(world.breaks().empty());
+    const Particles& Q = world.particles();
+    for (std::size_t i = 0; i < Q.size(); ++i)
+    {
+        CHECK(Q.id[i] % 7 != 0);
+    }
+    for (std::size_t k = 0; k < world.bonds().size(); ++k)
+    {
+        const models::Bond& b = world.bonds()[k];
+        CHECK(Q.id[b.i] == kept[k].first);
+        CHECK(Q.id[b.j] == kept[k].second);
+        CHECK(b.fn == keptFn[k]);
+    }
+    // And it runs on
+    world.run(50);
+    CHECK(world.particles().size() == n0 - drop.size());
+}

@@ -301,6 +301,107 @@ void World::deleteBond(std::size_t b)
 }
 
 
+std::size_t World::removeParticles(const std::vector<std::int32_t>& indices)
+{
+    const std::size_t n = p_.size();
+    std::vector<std::int32_t> newIndex(n, 0);
+    for (const std::int32_t i : indices)
+    {
+        if (i < 0 || std::size_t(i) >= n)
+        {
+            throw std::out_of_range("dem::World::removeParticles: bad index");
+        }
+        newIndex[i] = -1;
+    }
+    std::int32_t next = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (newIndex[i] == 0)
+        {
+            newIndex[i] = next++;
+        }
+    }
+    const std::size_t removed = n - std::size_t(next);
+    if (removed == 0)
+    {
+        return 0;
+    }
+
+    auto compact = [&](auto& a)
+    {
+        if (a.size() != n)
+        {
+            return;
+        }
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (newIndex[i] >= 0)
+            {
+                a[k++] = a[i];
+            }
+        }
+        a.resize(k);
+    };
+    compact(p_.x); compact(p_.v); compact(p_.w); compact(p_.f); compact(p_.m);
+    compact(p_.fluidForce); compact(p_.fluidMoment); compact(p_.radius);
+    compact(p_.mass); compact(p_.invMass); compact(p_.invInertia);
+    compact(p_.kn); compact(p_.ks); compact(p_.fixity); compact(p_.symmetry);
+    compact(p_.id); compact(x0_);
+
+    // The index map is monotone, so (i, j) order is preserved
+    auto gone = [&](std::int32_t i, std::int32_t j)
+    {
+        return newIndex[i] < 0 || newIndex[j] < 0;
+    };
+    bonds_.erase
+    (
+        std::remove_if
+        (
+            bonds_.begin(), bonds_.end(),
+            [&](const models::Bond& b) { return !b.alive || gone(b.i, b.j); }
+        ),
+        bonds_.end()
+    );
+    for (models::Bond& b : bonds_)
+    {
+        b.i = newIndex[b.i];
+        b.j = newIndex[b.j];
+    }
+    nBonds_ = bonds_.size();
+    pairs_.erase
+    (
+        std::remove_if
+        (
+            pairs_.begin(), pairs_.end(),
+            [&](const Pair& c) { return gone(c.i, c.j); }
+        ),
+        pairs_.end()
+    );
+    for (Pair& c : pairs_)
+    {
+        c.i = newIndex[c.i];
+        c.j = newIndex[c.j];
+        c.bond = -1;   // relinked by the rebuild
+    }
+    wallPairs_.erase
+    (
+        std::remove_if
+        (
+            wallPairs_.begin(), wallPairs_.end(),
+            [&](const WallPair& c) { return newIndex[c.p] < 0; }
+        ),
+        wallPairs_.end()
+    );
+    for (WallPair& c : wallPairs_)
+    {
+        c.p = newIndex[c.p];
+    }
+    valid_ = false;
+    return removed;
+}
+
+
 void World::initialise()
 {
     rebuild();

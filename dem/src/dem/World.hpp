@@ -128,6 +128,11 @@ public:
     //- Remove a bond without recording a break (microcracks, SPEC 4)
     void deleteBond(std::size_t b);
 
+    //- Remove particles (current indices), with their bonds (no break
+    //  events) and contacts; the rest keep their order, ids, contact
+    //  history and bond loads. Returns the number removed.
+    std::size_t removeParticles(const std::vector<std::int32_t>& indices);
+
     //- Build neighbour lists and the time step; called by step() if needed
     void initialise();
 
