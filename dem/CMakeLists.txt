@@ -18,6 +18,8 @@ add_library(dem SHARED
     src/dem/World.cpp
     src/dem/Packing.cpp
     src/dem/Genesis.cpp
+    src/dem/Microcracks.cpp
+    src/dem/analysis/Dui.cpp
     src/dem/neighbour/NeighbourSearch.cpp
     src/dem/io/StateFile.cpp
 )
