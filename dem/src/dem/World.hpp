@@ -154,6 +154,10 @@ public:
     std::vector<models::Bond>& bonds() { return bonds_; }
     const std::vector<Pair>& pairs() const { return pairs_; }
     const std::vector<BreakEvent>& breaks() const { return breaks_; }
+    const std::vector<SymmetryPlane>& symmetryPlanes() const
+    {
+        return symmetryPlanes_;
+    }
     const ContactParameters& contactParameters() const { return contact_; }
     const BondParameters& bondParameters() const { return bond_; }
     IntegrationParameters& integration() { return integration_; }
