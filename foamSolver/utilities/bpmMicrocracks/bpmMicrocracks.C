@@ -1,0 +1,295 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+Application
+    bpmMicrocracks
+
+Group
+    grpPreProcessingUtilities
+
+Description
+    Places natural microcracks in a bonded sample (paper section 2.5,
+    SPEC 4; dem::placeMicrocracks): random flat ellipsoids delete the bonds
+    whose centres they contain until a target count is reached. Reads
+    constant/sample.h5, writes it back (atomically) without the deleted
+    bonds, and writes postProcessing/microcracks/deletedBonds.csv (x,y,z of
+    the deleted bond centres, for bpmDUI and ParaView's CSV reader),
+    ellipsoids.csv and report.dat (ellipsoids drawn and counted, bonds
+    deleted, DUI of the deleted bonds over the sample's cube).
+
+    Nothing is written if an entry is bad or the target cannot be met.
+
+Usage
+    \b bpmMicrocracks [OPTION]
+
+    constant/microcrackProperties:
+    \verbatim
+    targetFraction  0.1;    // or targetBonds 480;
+    aMax            2e-3;   // largest semi-axis a, b [m]
+    aspect          0.1;    // c/min(a, b), (0, 1]
+    clustering      0;      // probability of a clustered centre [0, 1]
+    clusterSpread   1e-3;   // its standard deviation [m]
+    seed            1;
+    nMax            6;      // DUI levels
+    \endverbatim
+
+    \table
+        Property       | Description                         | Required | Default
+        targetBonds    | bonds to delete                     | one of   |
+        targetFraction | fraction of the sample's bonds      | the two  |
+        aMax           | largest semi-axis [m]               | yes |
+        aspect         | c/min(a, b)                         | yes |
+        clustering     | probability of a clustered centre   | no  | 0
+        clusterSpread  | std of a clustered centre [m]       | no  | aMax
+        seed           | random seed                         | no  | 1
+        nMax           | DUI levels                          | no  | 6
+    \endtable
+
+    Options: \c -state \<file\> (default constant/sample.h5).
+
+\*---------------------------------------------------------------------------*/
+
+#include "argList.H"
+#include "Time.H"
+#include "IOdictionary.H"
+#include "OFstream.H"
+#include "OSspecific.H"
+
+#include "demDictionaryReaders.H"
+
+#include "dem/Microcracks.hpp"
+#include "dem/World.hpp"
+#include "dem/analysis/Dui.hpp"
+#include "dem/io/StateFile.hpp"
+
+#include <cmath>
+
+using namespace Foam;
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Delete the bonds inside random flat ellipsoids (natural"
+        " microcracks) of the sample in constant/sample.h5"
+    );
+    argList::noParallel();
+    argList::noFunctionObjects();
+    argList::addOption
+    (
+        "state", "file", "DEM state (default constant/sample.h5)"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    // ---- input -------------------------------------------------------------
+
+    IOdictionary dict
+    (
+        IOobject
+        (
+            "microcrackProperties",
+            runTime.constant(),
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    );
+
+    fileName statePath = args.getOrDefault<fileName>
+    (
+        "state", runTime.constantPath()/"sample.h5"
+    );
+    if (!statePath.isAbsolute())
+    {
+        statePath = runTime.globalPath()/statePath;
+    }
+
+    dem::World world
+    (
+        dem::ContactParameters{}, dem::BondParameters{},
+        dem::IntegrationParameters{}
+    );
+    try
+    {
+        dem::io::readState(world, statePath);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+    const label nBonds0 = label(world.nBonds());
+
+    auto positive = [](const scalar v) { return v > 0; };
+    dem::MicrocrackParameters mp;
+    if (dict.found("targetBonds") == dict.found("targetFraction"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Give exactly one of targetBonds and targetFraction"
+            << exit(FatalIOError);
+    }
+    if (dict.found("targetBonds"))
+    {
+        const label n = dict.get<label>("targetBonds");
+        if (n < 1 || n > nBonds0)
+        {
+            bpm::invalidEntry
+            (
+                dict, "targetBonds", n,
+                "1 .. the sample's " + Foam::name(nBonds0) + " bonds"
+            );
+        }
+        mp.targetBonds = std::size_t(n);
+    }
+    else
+    {
+        const scalar f = bpm::getChecked
+        (
+            dict, "targetFraction",
+            [](const scalar v) { return v > 0 && v <= 1; },
+            "a fraction in (0, 1]"
+        );
+        mp.targetBonds = std::size_t(std::llround(f*nBonds0));
+    }
+    mp.aMax = bpm::getChecked(dict, "aMax", positive, "a length > 0 [m]");
+    mp.aspect = bpm::getChecked
+    (
+        dict, "aspect", [](const scalar v) { return v > 0 && v <= 1; },
+        "c/min(a, b) in (0, 1]"
+    );
+    mp.clustering = bpm::getCheckedOrDefault
+    (
+        dict, "clustering", 0, [](const scalar v) { return v >= 0 && v <= 1; },
+        "a probability in [0, 1]"
+    );
+    mp.clusterSpread = bpm::getCheckedOrDefault
+    (
+        dict, "clusterSpread", mp.aMax, positive, "a length > 0 [m]"
+    );
+    const label seed = dict.getOrDefault<label>("seed", 1);
+    if (seed < 0)
+    {
+        bpm::invalidEntry(dict, "seed", seed, "a seed >= 0");
+    }
+    mp.seed = std::uint64_t(seed);
+    const label nMax = dict.getOrDefault<label>("nMax", 6);
+    if (nMax < 1 || nMax > 20)
+    {
+        bpm::invalidEntry(dict, "nMax", nMax, "1 .. 20");
+    }
+
+    // The sample's box: its first six walls
+    const auto& W = world.walls();
+    if (W.size() < 6)
+    {
+        FatalErrorInFunction
+            << "The state " << statePath << " has no box walls"
+            << exit(FatalError);
+    }
+    mp.lo = {W[0].point.x, W[2].point.y, W[4].point.z};
+    mp.hi = {W[1].point.x, W[3].point.y, W[5].point.z};
+
+    Info<< "Sample: " << label(world.particles().size()) << " particles, "
+        << nBonds0 << " bonds" << nl
+        << "Microcracks: target " << label(mp.targetBonds) << " bonds, aMax "
+        << mp.aMax << " m, aspect " << mp.aspect << ", clustering "
+        << mp.clustering << " (spread " << mp.clusterSpread << " m), seed "
+        << seed << nl << endl;
+
+    // ---- placement ---------------------------------------------------------
+
+    dem::MicrocrackReport rep;
+    try
+    {
+        world.initialise();
+        rep = dem::placeMicrocracks(world, mp);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+    if (!rep.targetMet)
+    {
+        FatalErrorInFunction
+            << "Only " << label(rep.deleted) << " of " << label(mp.targetBonds)
+            << " bonds deleted after " << label(rep.drawn) << " ellipsoids;"
+            << " nothing written (raise aMax or lower the target)"
+            << exit(FatalError);
+    }
+
+    const dem::Vec3 span = mp.hi - mp.lo;
+    const double L = std::max(span.x, std::max(span.y, span.z));
+    const auto dui = dem::analysis::distributionUniformityIndex
+    (
+        rep.deletedCentres, mp.lo, L, int(nMax)
+    );
+
+    // ---- output ------------------------------------------------------------
+
+    const fileName dir = runTime.globalPath()/"postProcessing"/"microcracks";
+    mkDir(dir);
+    {
+        OFstream os(dir/"deletedBonds.csv");
+        os.precision(12);
+        os  << "x,y,z" << nl;
+        for (const dem::Vec3& p : rep.deletedCentres)
+        {
+            os  << p.x << ',' << p.y << ',' << p.z << nl;
+        }
+    }
+    {
+        OFstream os(dir/"ellipsoids.csv");
+        os.precision(12);
+        os  << "x,y,z,alpha,beta,gamma,a,b,c,deleted" << nl;
+        for (const dem::Ellipsoid& e : rep.ellipsoids)
+        {
+            os  << e.centre.x << ',' << e.centre.y << ',' << e.centre.z << ','
+                << e.angles[0] << ',' << e.angles[1] << ',' << e.angles[2]
+                << ',' << e.a << ',' << e.b << ',' << e.c << ','
+                << label(e.deleted) << nl;
+        }
+    }
+    {
+        OFstream os(dir/"report.dat");
+        os.precision(12);
+        os  << "# bpmMicrocracks report" << nl
+            << "# quantity\tvalue" << nl
+            << "bondsBefore\t" << nBonds0 << nl
+            << "targetBonds\t" << label(mp.targetBonds) << nl
+            << "bondsDeleted\t" << label(rep.deleted) << nl
+            << "bondsAfter\t" << label(world.nBonds()) << nl
+            << "ellipsoidsDrawn\t" << label(rep.drawn) << nl
+            << "ellipsoidsCounted\t" << label(rep.counted) << nl
+            << "DUI\t" << dui.dui << nl
+            << "nMax\t" << nMax << nl;
+        for (label n = 0; n <= nMax; ++n)
+        {
+            os  << "f" << n << '\t' << dui.f[n] << nl;
+        }
+    }
+    try
+    {
+        dem::io::writeState(world, statePath);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+
+    Info<< "Ellipsoids drawn " << label(rep.drawn) << ", counted "
+        << label(rep.counted) << nl
+        << "Bonds deleted " << label(rep.deleted) << " of " << nBonds0
+        << " (" << 100.0*scalar(rep.deleted)/scalar(nBonds0) << " %)" << nl
+        << "Wrote " << statePath << " and " << dir << nl;
+    Sout.precision(12);
+    Sout<< nl << "DUI = " << dui.dui << endl;
+
+    return 0;
+}
+
+
+// ************************************************************************* //
