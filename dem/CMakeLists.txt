@@ -18,6 +18,7 @@ add_library(dem SHARED
     src/dem/World.cpp
     src/dem/Packing.cpp
     src/dem/Genesis.cpp
+    src/dem/LabTest.cpp
     src/dem/Microcracks.cpp
     src/dem/analysis/Dui.cpp
     src/dem/neighbour/NeighbourSearch.cpp

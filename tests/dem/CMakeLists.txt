@@ -9,6 +9,7 @@ add_executable(demTests
     testWorld.cpp
     testStateFile.cpp
     testGenesis.cpp
+    testLabTest.cpp
     testMicrocracks.cpp
 )
 target_include_directories(demTests PRIVATE ${CATCH2_INCLUDE_DIR})

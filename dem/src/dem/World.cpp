@@ -769,6 +769,17 @@ void World::computeTimeStep()
     }
     if (!scaling)
     {
+        if (nScaled_ > 0)
+        {
+            // Scaling was switched off: back to the true inertia
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                p_.invMass[i] = 1.0/p_.mass[i];
+                p_.invInertia[i] =
+                    1.0/(0.4*p_.mass[i]*p_.radius[i]*p_.radius[i]);
+            }
+            nScaled_ = 0;
+        }
         dt_ = integration_.safety*dtMin;
         return;
     }

@@ -161,6 +161,7 @@ public:
     const ContactParameters& contactParameters() const { return contact_; }
     const BondParameters& bondParameters() const { return bond_; }
     IntegrationParameters& integration() { return integration_; }
+    const IntegrationParameters& integration() const { return integration_; }
     Random& random() { return random_; }
 
     double time() const { return time_; }

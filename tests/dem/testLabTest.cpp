@@ -1,0 +1,369 @@
+// Numerical lab tests (dem/src/dem/LabTest.hpp, SPEC 3): uniaxial
+// compression against the analytic modulus of a bonded cubic lattice, the
+// rate-halving check, the Brazilian formula, direct tension against the
+// bond strength, determinism.
+#include "dem/Genesis.hpp"
+#include "dem/LabTest.hpp"
+#include "dem/Packing.hpp"
+#include "dem/World.hpp"
+#include "dem/io/StateFile.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <stdexcept>
+
+using namespace dem;
+
+namespace
+{
+constexpr double pi = 3.14159265358979323846;
+
+//- Soft rock analogue with moduli 1e8 Pa (time step ~4e-7 s)
+ContactParameters contactModel()
+{
+    ContactParameters cp;
+    cp.modulus = 1e8;
+    cp.stiffnessRatio = 2.5;
+    cp.friction = 0.5;
+    return cp;
+}
+
+BondParameters bondModel(double strength, double cohesion)
+{
+    BondParameters bp;
+    bp.modulus = 1e8;
+    bp.stiffnessRatio = 2.5;
+    bp.radiusMultiplier = 1.0;
+    bp.tensileStrength = strength;
+    bp.cohesion = cohesion;
+    bp.gapTolerance = 0.05e-3;
+    return bp;
+}
+
+//- A simple cubic lattice of nx x ny x nz touching spheres of radius R,
+//  every neighbour pair bonded, in its box (six walls, as genesis makes)
+World cubicLattice(int nx, int ny, int nz, double R)
+{
+    BondParameters bp = bondModel(1e12, 1e12);
+    bp.gapTolerance = 1e-9*R;
+    World w(contactModel(), bp, IntegrationParameters(), 1);
+    Packing pk;
+    for (int k = 0; k < nz; ++k)
+    {
+        for (int j = 0; j < ny; ++j)
+        {
+            for (int i = 0; i < nx; ++i)
+            {
+                pk.x.push_back(Vec3{(2*i + 1)*R, (2*j + 1)*R, (2*k + 1)*R});
+                pk.radius.push_back(R);
+            }
+        }
+    }
+    pk.lo = Vec3{0, 0, 0};
+    pk.hi = Vec3{2*nx*R, 2*ny*R, 2*nz*R};
+    addPacking(w, pk, 2600.0, 0.0);
+    w.bondContacts();
+    return w;
+}
+
+//- A random bonded sample of ~330 particles by dem::generateSample (radii
+//  in [0.5, 1] mm, installed unbonded at 0.1 MPa, friction 0.5), bonded
+//  where the gap <= 0.05 mm, with every bond given sigma_c and c
+World randomSample(double strength, double cohesion)
+{
+    static const World installed = []()
+    {
+        GenesisParameters gp;
+        gp.packing.lo = Vec3{0, 0, 0};
+        gp.packing.hi = Vec3{0.009, 0.009, 0.013};
+        gp.packing.rMin = 0.5e-3;
+        gp.packing.rMax = 1.0e-3;
+        gp.packing.porosity = 0.4;
+        gp.packing.modulus = 1e8;
+        gp.packing.relaxSteps = 200;
+        gp.packing.seed = 2;
+        gp.seed = 2;
+        gp.contact = contactModel();
+        gp.bond = bondModel(1e12, 1e12);
+        gp.install.stress = 1e5;
+        gp.install.friction = 0.5;
+        GenesisReport report;
+        World w = generateSample(gp, report);
+        std::printf
+        (
+            "lab-test sample: %zu particles, %zu bonds, porosity %.4f\n",
+            report.nParticles, report.nBonds, report.porosity
+        );
+        return w;
+    }();
+    World w(installed);
+    for (models::Bond& b : w.bonds())
+    {
+        b.sigmaC = strength;
+        b.cohesion = cohesion;
+    }
+    return w;
+}
+
+void print(const char* what, const LabTestResult& r)
+{
+    std::printf
+    (
+        "%s %s: %zu particles, strength %.9g Pa at strain %.6g, E %.9g Pa,"
+        " nu %.6g (%zu rows, R2 %.6f), %zu broken (%zu tension), stop %s,"
+        " %llu steps, %.2f s; release %llu steps, ratio %.3g, %zu broken\n",
+        what, labTestName(r.test), r.nParticles, r.strength, r.peakStrain,
+        r.youngModulus, r.poissonRatio, r.fitPoints, r.fitR2, r.broken,
+        r.tension, r.stop == LabTestStop::postPeak ? "post-peak" : "maxStrain",
+        (unsigned long long)r.steps, r.seconds,
+        (unsigned long long)r.relaxSteps, r.relaxForceRatio, r.relaxBroken
+    );
+}
+
+} // namespace
+
+
+TEST_CASE("lab test: least-squares line", "[unit][labtest]")
+{
+    double a, r2;
+    const double b = fitLine({0, 1, 2, 3}, {1, 3, 5, 7}, a, r2);
+    CHECK(b == Approx(2.0).epsilon(1e-14));
+    CHECK(a == Approx(1.0).epsilon(1e-14));
+    CHECK(r2 == Approx(1.0).epsilon(1e-14));
+    CHECK(std::isnan(fitLine({1}, {2}, a, r2)));
+}
+
+
+TEST_CASE("lab test: bad parameters are refused", "[unit][labtest]")
+{
+    const World w = cubicLattice(2, 2, 4, 0.5e-3);
+    LabTestParameters p;
+    p.strainRate = 0;
+    CHECK_THROWS_AS(uniaxialCompression(w, p), std::invalid_argument);
+    p = LabTestParameters();
+    p.fitLow = 0.6;
+    CHECK_THROWS_AS(uniaxialCompression(w, p), std::invalid_argument);
+    p = LabTestParameters();
+    p.discDiameter = 1.0;   // larger than the sample
+    CHECK_THROWS_AS(brazilian(w, p), std::invalid_argument);
+    p = LabTestParameters();
+    p.gripDepth = 1.5e-3;   // grips of 1.5 of the 4 layers each
+    CHECK_THROWS_AS(directTension(w, p), std::invalid_argument);
+}
+
+
+TEST_CASE("lab test: uniaxial E and nu of a bonded cubic lattice",
+          "[physics][labtest]")
+{
+    // Column of N spheres between the platens: N - 1 bonded contacts of
+    // stiffness k = kn + kn_b A in series with two wall contacts kw = 2 R Ec;
+    // one column per (2R)^2 of cross-section and L0 = 2 R N:
+    //   E = N / (2 R ((N - 1)/k + 2/kw)),
+    // kn = 2 R~ Ec (Eq 2), kn_b A = Eb/(2 R~) pi (lambda R)^2 (Eq 6).
+    // A cubic lattice has no Poisson coupling: nu = 0.
+    const double R = 0.5e-3;
+    const int N = 8;
+    const World sample = cubicLattice(3, 3, N, R);
+    const double Ec = 1e8, Eb = 1e8;
+    const double k = 2*R*Ec + Eb/(2*R)*pi*R*R;
+    const double kw = 2*R*Ec;
+    const double E = N/(2*R*((N - 1)/k + 2/kw));
+
+    LabTestParameters p;
+    p.strainRate = 0.2;
+    p.maxStrain = 2e-3;
+    p.recordStrain = 2e-5;
+    const LabTestResult r = uniaxialCompression(sample, p);
+    print("cubic lattice", r);
+    std::printf("analytic E %.9g Pa\n", E);
+
+    CHECK(r.stop == LabTestStop::maxStrain);
+    CHECK(r.broken == 0);
+    CHECK(r.length == Approx(2*N*R).epsilon(1e-9));
+    CHECK(r.area == Approx(36*R*R).epsilon(1e-9));
+    // 0.5 %: each platen moves at 8e-4 m/s, 2.5e-6 of the lattice's wave
+    // speed (~330 m/s), so the inertial lag of the stress is a constant
+    // strain offset of ~5e-6 that the slope does not see; measured: 0.03 %
+    CHECK(r.youngModulus == Approx(E).epsilon(0.005));
+    CHECK(std::abs(r.poissonRatio) < 1e-3);
+    CHECK(r.fitR2 > 0.9999);
+}
+
+
+TEST_CASE("lab test: uniaxial E and nu of a random elastic sample do not "
+          "change when the rate is halved", "[physics][labtest]")
+{
+    // Unbreakable bonds: the loading is elastic (contacts may slip), so E
+    // and nu are the sample's and must not depend on a slow enough rate
+    const World sample = randomSample(1e12, 1e12);
+    LabTestParameters p;
+    p.strainRate = 1.0;
+    p.maxStrain = 5e-3;     // the stress left after the release is < 10 %
+    p.recordStrain = 2e-5;
+    const RateCheckResult rc =
+        loadingRateCheck(LabTestType::uniaxialCompression, sample, p);
+    print("elastic, rate r  ", rc.rate);
+    print("elastic, rate r/2", rc.halfRate);
+    std::printf("E change %.4g, strength change %.4g\n", rc.modulusChange,
+        rc.strengthChange);
+
+    CHECK(rc.rate.broken == 0);
+    CHECK(rc.rate.stop == LabTestStop::maxStrain);
+    // 1 %: the inertial lag of a stress wave crossing the 13 mm sample is a
+    // strain offset of ~4e-8 at rate 1/s (wave speed ~300 m/s), a slope
+    // change below 1e-4; contact slip is rate-independent under damping
+    CHECK(rc.modulusChange < 0.01);
+    CHECK(rc.rate.poissonRatio
+       == Approx(rc.halfRate.poissonRatio).margin(0.01));
+    // A random packing of bonded spheres with kn/ks = 2.5: 0 < nu < 0.5
+    CHECK(rc.rate.poissonRatio > 0.0);
+    CHECK(rc.rate.poissonRatio < 0.5);
+    CHECK(rc.rate.fitR2 > 0.999);
+}
+
+
+TEST_CASE("lab test: Brazilian tensile strength is 2F/(pi D t) of the peak "
+          "platen force", "[physics][labtest]")
+{
+    const World sample = randomSample(1e6, 1e6);
+    LabTestParameters p;
+    p.strainRate = 1.0;
+    p.maxStrain = 0.03;
+    p.discDiameter = 0.009;
+    p.discThickness = 0.005;
+    const LabTestResult r = brazilian(sample, p);
+    print("Brazilian", r);
+
+    CHECK(r.discDiameter == 0.009);
+    CHECK(r.discThickness == 0.005);
+    CHECK(r.stop == LabTestStop::postPeak);
+    CHECK(r.tension > 0);
+    // the formula, applied to the measured peak force
+    CHECK(r.strength == Approx(2*r.peakForce/(pi*0.009*0.005)).epsilon(1e-12));
+    // every curve row obeys it, and no row exceeds the peak (which is
+    // tracked every step, the rows every recordStrain)
+    double rowMax = 0.0;
+    for (const LabTestPoint& q : r.curve)
+    {
+        CHECK(q.stress == Approx(2*q.force/(pi*0.009*0.005)).epsilon(1e-12));
+        rowMax = std::max(rowMax, q.stress);
+    }
+    CHECK(rowMax <= r.strength);
+    CHECK(rowMax > 0.95*r.strength);
+    // the disc: centres within D/2 of the axis and t/2 of the mid-plane
+    CHECK(r.nParticles > 100);
+}
+
+
+TEST_CASE("lab test: direct tension strength is proportional to the bond "
+          "tensile strength", "[physics][labtest]")
+{
+    // Doubling sigma_c (cohesion high enough that no bond fails in shear)
+    // doubles every bond's failure load; the sample's response is linear
+    // up to the first break, so T doubles except for the locked-in contact
+    // forces of the packing, which do not scale (here a few % of the bond
+    // loads at failure). Tolerance 10 % for them and the changed order of
+    // failures after the first break.
+    LabTestParameters p;
+    p.strainRate = 1.0;
+    p.maxStrain = 0.02;
+    const LabTestResult r1 = directTension(randomSample(1e6, 1e9), p);
+    const LabTestResult r2 = directTension(randomSample(2e6, 1e9), p);
+    print("sigma_c 1 MPa", r1);
+    print("sigma_c 2 MPa", r2);
+    std::printf("T ratio %.6f\n", r2.strength/r1.strength);
+    CHECK(r1.stop == LabTestStop::postPeak);
+    CHECK(r2.stop == LabTestStop::postPeak);
+    CHECK(r1.shear == 0);
+    CHECK(r2.strength/r1.strength == Approx(2.0).epsilon(0.1));
+    CHECK(r1.nGrip[0] > 0);
+    CHECK(r1.nGrip[1] > 0);
+}
+
+
+TEST_CASE("lab test: the same sample and parameters give the same curve bit "
+          "for bit", "[unit][labtest][determinism]")
+{
+    const World sample = randomSample(1e6, 1e6);
+    LabTestParameters p;
+    p.strainRate = 2.0;
+    p.maxStrain = 0.01;
+    const LabTestResult a = directTension(sample, p);
+    const LabTestResult b = directTension(sample, p);
+    REQUIRE(a.curve.size() == b.curve.size());
+    std::size_t differ = 0;
+    for (std::size_t k = 0; k < a.curve.size(); ++k)
+    {
+        differ += a.curve[k].stress != b.curve[k].stress;
+        differ += a.curve[k].axialStrain != b.curve[k].axialStrain;
+        differ += a.curve[k].lateralStrain[0] != b.curve[k].lateralStrain[0];
+        differ += a.curve[k].broken != b.curve[k].broken;
+    }
+    CHECK(differ == 0);
+    CHECK(a.strength == b.strength);
+}
+
+
+TEST_CASE("lab test: a sample read back from its state file tests the same",
+          "[unit][labtest]")
+{
+    // bpmLabTest reads constant/sample.h5: the result must be that of the
+    // world that was written
+    const World sample = randomSample(1e6, 1e6);
+    const std::string path = "testLabTest.sample.h5";
+    io::writeState(sample, path);
+    World read{ContactParameters{}, BondParameters{}, IntegrationParameters{}};
+    io::readState(read, path);
+    std::remove(path.c_str());
+
+    LabTestParameters p;
+    p.strainRate = 4.0;
+    p.maxStrain = 0.01;
+    const LabTestResult a = directTension(sample, p);
+    const LabTestResult b = directTension(read, p);
+    CHECK(a.strength == b.strength);
+    CHECK(a.curve.size() == b.curve.size());
+    CHECK(a.broken == b.broken);
+}
+
+
+TEST_CASE("lab test: extracting particles keeps the bonds' state",
+          "[unit][labtest]")
+{
+    World sample = randomSample(1e6, 2e6);
+    sample.bonds()[3].fn = 0.25;    // a load to carry over
+    const double sigma3 = sample.bonds()[3].sigmaC;
+    std::vector<char> all(sample.particles().size(), 1);
+    World copy = extractParticles(sample, all);
+    REQUIRE(copy.nBonds() == sample.nBonds());
+    REQUIRE(copy.particles().size() == sample.particles().size());
+    std::size_t differ = 0;
+    for (std::size_t b = 0; b < copy.bonds().size(); ++b)
+    {
+        const models::Bond& x = copy.bonds()[b];
+        const models::Bond& y = sample.bonds()[b];
+        differ += x.i != y.i || x.j != y.j || x.sigmaC != y.sigmaC
+               || x.cohesion != y.cohesion || x.fn != y.fn || x.knA != y.knA;
+    }
+    CHECK(differ == 0);
+    CHECK(copy.bonds()[3].fn == 0.25);
+    CHECK(copy.bonds()[3].sigmaC == sigma3);
+
+    // Without every other particle: only bonds with both ends kept remain
+    std::vector<char> half(all.size(), 0);
+    for (std::size_t i = 0; i < half.size(); i += 2)
+    {
+        half[i] = 1;
+    }
+    std::size_t both = 0;
+    for (const models::Bond& b : sample.bonds())
+    {
+        both += b.alive && half[b.i] && half[b.j];
+    }
+    const World part = extractParticles(sample, half);
+    CHECK(part.particles().size() == (all.size() + 1)/2);
+    CHECK(part.nBonds() == both);
+}
