@@ -12,32 +12,62 @@ Group
 
 Description
     Transient solver for a bonded-particle model of rock (libdem: linear
-    contacts, parallel bonds, servo and velocity walls) in an OpenFOAM case.
+    contacts, parallel bonds, servo and velocity walls) in an OpenFOAM case,
+    optionally coupled to a porosity-weighted incompressible fluid (SPEC 5,
+    the paper's Eq 10-12).
 
-    This first version proves the chain OpenFOAM -> libbpmCoupling ->
-    libdem and carries no fluid yet: it reads constant/demProperties,
-    packs the sample box (dem::packBox), bonds the contacts, and in each
-    OpenFOAM time step runs as many DEM steps as fit into deltaT, with the
-    walls following the loading stages of demProperties. The porosity-
-    weighted fluid (SPEC section 5) enters through createFields.H, UEqn.H
-    and pEqn.H in the manner of DPMFoam.
+    It reads constant/demProperties, packs the sample box (dem::packBox),
+    bonds the contacts, and in each OpenFOAM time step runs as many DEM steps
+    as fit into deltaT, with the walls following the loading stages of
+    demProperties.
+
+    With constant/couplingProperties (fluid on) each time step is:
+      1. the DEM sub-cycles over deltaT with the fluid forces held constant
+         (skipped with evolveParticles no: a fixed bed);
+      2. exchange: particles located in cells, void fraction n
+         (voidFractionModel), drag coefficients (forceModels) -> Ksl, Us;
+      3. PIMPLE on the porosity-weighted momentum and pressure equations
+         (UEqn.H, pEqn.H; DPMFoam's pattern, drag semi-implicit, gravity
+         from constant/g if present);
+      4. exchange again: the fluid forces of the new fluid state are written
+         into libdem's fluidForce for the next DEM sub-cycle.
+    Without the file, or with fluid off, bpmFoam is DEM only.
 
     Output: the usual log plus DEM lines; at each write time a row of
     postProcessing/dem/<startTime>/walls.dat (wall stresses and positions,
-    bonds, breaks).
+    bonds, breaks) and, with the fluid, p, U, phi, n, Ksl, Us, Fp.
 
 Usage
     \b bpmFoam [OPTION]
 
     Runs serial only for now: the DEM is not yet decomposed.
 
+    constant/couplingProperties (optional; see bpm::couplingProperties):
+    \verbatim
+    fluid               on;
+    evolveParticles     yes;
+    voidFractionModel   centre;
+    forceModels         (ErgunWenYu pressureGradient);
+    \endverbatim
+    constant/transportProperties: rho and mu (or nu); 0/p [Pa], 0/U;
+    constant/g optional.
+
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
+#include "pimpleControl.H"
+#include "uniformDimensionedFields.H"
 
 #include "demProperties.H"
 #include "demConversions.H"
 #include "wallsTable.H"
+
+#include "couplingProperties.H"
+#include "fluidProperties.H"
+#include "couplingParticles.H"
+#include "voidFractionModel.H"
+#include "forceModel.H"
+#include "momentumExchange.H"
 
 #include "dem/Packing.hpp"
 #include "dem/World.hpp"
@@ -51,7 +81,8 @@ int main(int argc, char *argv[])
     argList::addNote
     (
         "Transient solver for a bonded-particle model of rock (libdem)"
-        " in an OpenFOAM case; no fluid yet."
+        " in an OpenFOAM case, optionally coupled to a porosity-weighted"
+        " incompressible fluid (constant/couplingProperties)."
     );
 
     #include "addCheckCaseOptions.H"
@@ -67,21 +98,82 @@ int main(int argc, char *argv[])
 
     #include "createDem.H"
 
-    Info<< "\nStarting time loop\n" << endl;
-
-    while (runTime.run())
+    if (!couplingProperties.fluid())
     {
-        ++runTime;
+        Info<< "\nStarting time loop (DEM only)\n" << endl;
 
-        Info<< "Time = " << runTime.timeName() << nl << endl;
+        while (runTime.run())
+        {
+            ++runTime;
 
-        #include "demEvolve.H"
+            Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        runTime.write();
+            #include "demEvolve.H"
 
-        #include "demWrite.H"
+            runTime.write();
 
-        runTime.printExecutionTime(Info);
+            #include "demWrite.H"
+
+            runTime.printExecutionTime(Info);
+        }
+    }
+    else
+    {
+        pimpleControl pimple(mesh);
+
+        #include "createFluidFields.H"
+        #include "createCoupling.H"
+        #include "couple.H"
+
+        couplingParticles.report(Info);
+
+        // Particle volume the fluid sees (centre: equal to the volume of
+        // the particles in the mesh unless n is clipped)
+        Info<< "Coupling: solid volume of the cells, sum (1 - n) V = "
+            << gSum((1 - n.primitiveField())*mesh.V()) << " m^3" << endl;
+
+        Info<< "\nStarting time loop (fluid coupled"
+            << (couplingProperties.evolveParticles() ? "" : ", fixed bed")
+            << ")\n" << endl;
+
+        while (runTime.run())
+        {
+            #include "CourantNo.H"
+
+            ++runTime;
+
+            Info<< "Time = " << runTime.timeName() << nl << endl;
+
+            if (couplingProperties.evolveParticles())
+            {
+                #include "demEvolve.H"
+            }
+
+            #include "couple.H"
+
+            // --- Pressure-velocity PIMPLE corrector loop
+            while (pimple.loop())
+            {
+                #include "UEqn.H"
+
+                // --- PISO loop
+                while (pimple.correct())
+                {
+                    #include "pEqn.H"
+                }
+            }
+
+            #include "couple.H"
+
+            runTime.write();
+
+            #include "demWrite.H"
+
+            Info<< "Coupling: " << couplingSeconds << " s in total" << nl;
+            runTime.printExecutionTime(Info);
+        }
+
+        couplingParticles.report(Info);
     }
 
     #include "demSummary.H"

@@ -1,5 +1,6 @@
 // The DEM's input: constant/demProperties, checked in full before anything
-// is computed or written. (No fluid fields yet.)
+// is computed or written; whether the fluid is solved (couplingProperties;
+// the fluid fields are created in createFluidFields.H).
 
 if (Pstream::parRun())
 {
@@ -14,3 +15,52 @@ bpm::demProperties demProperties(runTime);
 
 demProperties.report(Info);
 Info<< endl;
+
+Info<< "Reading couplingProperties\n" << endl;
+
+bpm::couplingProperties couplingProperties(runTime);
+
+Info<< "    fluid " << (couplingProperties.fluid() ? "on" : "off")
+    << ", particles "
+    << (couplingProperties.evolveParticles() ? "evolve" : "fixed") << nl
+    << endl;
+
+// With the fluid: the fluid's constants and the coupling models, selected
+// and checked here, before the DEM packs or anything is written
+autoPtr<bpm::fluidProperties> fluidPtr;
+autoPtr<bpm::voidFractionModel> voidFraction;
+PtrList<bpm::forceModel> forceModels;
+
+if (couplingProperties.fluid())
+{
+    Info<< "Reading transportProperties\n" << endl;
+
+    fluidPtr.reset(new bpm::fluidProperties(mesh));
+
+    Info<< "    rho " << fluidPtr().rho().value() << " kg/m^3, mu "
+        << fluidPtr().mu().value() << " Pa s, nu "
+        << fluidPtr().nu().value() << " m^2/s" << nl << endl;
+
+    voidFraction = bpm::voidFractionModel::New(couplingProperties, mesh);
+
+    PtrList<bpm::forceModel> models
+    (
+        bpm::forceModel::NewList(couplingProperties, mesh, fluidPtr())
+    );
+    forceModels.transfer(models);
+
+    // The fluid's initial fields must be there
+    for (const word& fieldName : {"p", "U"})
+    {
+        IOobject io(fieldName, runTime.timeName(), mesh, IOobject::MUST_READ);
+        if (!io.typeHeaderOk<volScalarField>(false))
+        {
+            FatalErrorInFunction
+                << "With the fluid on (" << couplingProperties.objectPath()
+                << ") the field " << io.objectPath() << " is needed"
+                << exit(FatalError);
+        }
+    }
+
+    Info<< endl;
+}

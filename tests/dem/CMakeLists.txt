@@ -9,10 +9,14 @@ add_executable(demTests
     testWorld.cpp
     testStateFile.cpp
     testGenesis.cpp
-    testLabTest.cpp
     testMicrocracks.cpp
+    testLabTest.cpp
+    testCorrelations.cpp
 )
 target_include_directories(demTests PRIVATE ${CATCH2_INCLUDE_DIR})
+# The drag laws: pure headers of the coupling layer, tested without OpenFOAM
+target_include_directories(demTests PRIVATE
+    ${CMAKE_CURRENT_SOURCE_DIR}/../../coupling/correlations)
 target_link_libraries(demTests PRIVATE dem)
 
 add_test(NAME demUnit COMMAND demTests "[unit]")

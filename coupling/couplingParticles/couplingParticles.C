@@ -1,0 +1,163 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+\*---------------------------------------------------------------------------*/
+
+#include "couplingParticles.H"
+#include "demConversions.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+Foam::label Foam::bpm::couplingParticles::locate
+(
+    const point& p,
+    const label hint
+)
+{
+    if (hint >= 0)
+    {
+        if (mesh_.pointInCell(p, hint))
+        {
+            ++nHint_;
+            return hint;
+        }
+
+        for (const label nbr : mesh_.cellCells()[hint])
+        {
+            if (mesh_.pointInCell(p, nbr))
+            {
+                ++nNeighbour_;
+                return nbr;
+            }
+        }
+    }
+
+    ++nSearch_;
+
+    // Most particles outside the mesh are outside its bounding box too
+    const label celli = bounds_.contains(p) ? mesh_.findCell(p) : -1;
+    if (celli < 0)
+    {
+        ++nOutside_;
+    }
+    return celli;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::bpm::couplingParticles::couplingParticles(const fvMesh& mesh)
+:
+    mesh_(mesh),
+    bounds_(mesh.bounds()),
+    nHint_(0),
+    nNeighbour_(0),
+    nSearch_(0),
+    nOutside_(0)
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::bpm::couplingParticles::update(const dem::Particles& particles)
+{
+    const label n = label(particles.size());
+
+    x_.setSize(n);
+    v_.setSize(n);
+    d_.setSize(n);
+    V_.setSize(n);
+    cell_.setSize(n);
+
+    constexpr scalar pi = constant::mathematical::pi;
+
+    for (label i = 0; i < n; ++i)
+    {
+        x_[i] = toFoam(particles.x[i]);
+        v_[i] = toFoam(particles.v[i]);
+        d_[i] = 2*particles.radius[i];
+        V_[i] = pi/6*d_[i]*d_[i]*d_[i];
+        const auto iter = lastCell_.cfind(label(particles.id[i]));
+        cell_[i] = locate(x_[i], iter.found() ? *iter : -1);
+    }
+
+    lastCell_.clear();
+    lastCell_.resize(2*n);
+    for (label i = 0; i < n; ++i)
+    {
+        if (cell_[i] >= 0)
+        {
+            lastCell_.insert(label(particles.id[i]), cell_[i]);
+        }
+    }
+}
+
+
+void Foam::bpm::couplingParticles::writeForces
+(
+    const vectorField& force,
+    dem::Particles& particles
+) const
+{
+    if (force.size() != x_.size() || label(particles.size()) != x_.size())
+    {
+        FatalErrorInFunction
+            << force.size() << " forces for " << x_.size()
+            << " coupled and " << label(particles.size())
+            << " DEM particles: the DEM changed between update and"
+            << " writeForces" << exit(FatalError);
+    }
+
+    particles.fluidForce.resize(particles.size());
+
+    forAll(force, i)
+    {
+        particles.fluidForce[i] =
+            cell_[i] >= 0 ? toDem(force[i]) : dem::Vec3{0, 0, 0};
+    }
+}
+
+
+Foam::scalar Foam::bpm::couplingParticles::volumeInside() const
+{
+    scalar sum = 0;
+    forAll(cell_, i)
+    {
+        if (cell_[i] >= 0)
+        {
+            sum += V_[i];
+        }
+    }
+    return sum;
+}
+
+
+Foam::label Foam::bpm::couplingParticles::nInside() const
+{
+    label n = 0;
+    for (const label celli : cell_)
+    {
+        if (celli >= 0)
+        {
+            ++n;
+        }
+    }
+    return n;
+}
+
+
+void Foam::bpm::couplingParticles::report(Ostream& os) const
+{
+    os  << "Coupling: " << nInside() << " of " << size()
+        << " particles in the mesh, volume " << volumeInside()
+        << " m^3; located (cumulative) " << nHint_
+        << " in the previous cell, " << nNeighbour_ << " in a neighbour, "
+        << nSearch_ << " by search (" << nOutside_ << " outside)" << endl;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,146 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+Class
+    Foam::bpm::couplingParticles
+
+Description
+    The coupling layer's one view of the DEM particles: plain OpenFOAM lists
+    of positions, velocities, diameters and volumes, copied from libdem at
+    each exchange, the cell that holds each particle's centre, and the
+    fluid force of each particle, copied back into libdem's fluidForce.
+
+    Location is incremental: a particle is first looked for in the cell it
+    was in at the last exchange and that cell's neighbours, then in the
+    whole mesh (octree). A particle outside the mesh gets cell -1: it adds
+    nothing to the void fraction and receives no fluid force.
+
+    Libdem may re-sort its particles (Morton order); the previous cells are
+    kept by persistent particle id, so the re-sort costs nothing here.
+
+SourceFiles
+    couplingParticles.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef bpmCouplingParticles_H
+#define bpmCouplingParticles_H
+
+#include "fvMesh.H"
+#include "vectorField.H"
+#include "scalarField.H"
+#include "labelList.H"
+#include "Map.H"
+#include "boundBox.H"
+
+#include "dem/World.hpp"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace bpm
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class couplingParticles Declaration
+\*---------------------------------------------------------------------------*/
+
+class couplingParticles
+{
+    // Private Data
+
+        const fvMesh& mesh_;
+
+        //- Bounding box of the mesh (a static mesh)
+        const boundBox bounds_;
+
+        //- Centre positions [m]
+        vectorField x_;
+
+        //- Velocities [m/s]
+        vectorField v_;
+
+        //- Diameters [m]
+        scalarField d_;
+
+        //- Volumes [m^3]
+        scalarField V_;
+
+        //- The cell holding each centre, -1 outside the mesh
+        labelList cell_;
+
+        //- Cell at the last exchange, by persistent id
+        Map<label> lastCell_;
+
+        //- Particles found (cumulative) in the hinted cell, its
+        //  neighbours, by the mesh search, and outside the mesh
+        label nHint_, nNeighbour_, nSearch_, nOutside_;
+
+
+    // Private Member Functions
+
+        //- The cell holding point p, -1 outside; starting at hint
+        label locate(const point& p, const label hint);
+
+
+public:
+
+    // Constructors
+
+        //- Construct for a mesh, empty
+        explicit couplingParticles(const fvMesh& mesh);
+
+
+    // Member Functions
+
+        // Exchange with libdem
+
+            //- Copy positions, velocities and radii from libdem and locate
+            //  every particle in the mesh
+            void update(const dem::Particles& particles);
+
+            //- Write force (one per particle, in the order of the last
+            //  update) into libdem's fluidForce; particles outside the mesh
+            //  get zero
+            void writeForces
+            (
+                const vectorField& force,
+                dem::Particles& particles
+            ) const;
+
+
+        // Access
+
+            const fvMesh& mesh() const { return mesh_; }
+            label size() const { return x_.size(); }
+            const vectorField& x() const { return x_; }
+            const vectorField& v() const { return v_; }
+            const scalarField& d() const { return d_; }
+            const scalarField& V() const { return V_; }
+            const labelList& cell() const { return cell_; }
+
+            //- Particles inside the mesh
+            label nInside() const;
+
+            //- Volume of the particles inside the mesh [m^3]
+            scalar volumeInside() const;
+
+            //- Report the location statistics
+            void report(Ostream& os) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace bpm
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

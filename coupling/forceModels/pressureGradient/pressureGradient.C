@@ -1,0 +1,67 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+\*---------------------------------------------------------------------------*/
+
+#include "pressureGradient.H"
+#include "addToRunTimeSelectionTable.H"
+#include "fvcGrad.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace bpm
+{
+namespace forceModels
+{
+    defineTypeNameAndDebug(pressureGradient, 0);
+    addToRunTimeSelectionTable(forceModel, pressureGradient, dictionary);
+}
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::bpm::forceModels::pressureGradient::pressureGradient
+(
+    const dictionary& coeffs,
+    const fvMesh& mesh,
+    const fluidProperties& fluid
+)
+:
+    forceModel(coeffs, mesh, fluid),
+    pName_(coeffs.getOrDefault<word>("p", "p"))
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::bpm::forceModels::pressureGradient::addForce
+(
+    const couplingParticles& particles,
+    vectorField& force,
+    scalarField&
+) const
+{
+    const volScalarField& p = mesh_.lookupObject<volScalarField>(pName_);
+    const volVectorField gradP(fvc::grad(p));
+
+    const labelList& cell = particles.cell();
+    const scalarField& V = particles.V();
+
+    forAll(cell, i)
+    {
+        if (cell[i] >= 0)
+        {
+            force[i] -= V[i]*gradP[cell[i]];
+        }
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,134 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+Class
+    Foam::bpm::voidFractionModels::divided
+
+Description
+    Void fraction that splits each particle's volume among the cells it
+    overlaps (SPEC 5), smoother than centre: the sphere is represented by
+    the M points of a cubic lattice (k per diameter, cell centres of the
+    lattice) that lie inside it, each carrying V_i/M; a point's share goes
+    to the cell holding the point,
+
+        n = 1 - (1/V_cell) sum_i sum_{points of i in cell} V_i/M
+
+    k = 4 gives M = 32 points (CFDEMcoupling's "divided" uses 29). Every
+    point inside the mesh counts, also those of a particle centred outside
+    it (which gets no fluid force, as with centre): the volume the mesh sees
+    is the lattice estimate of the particle volume inside it, and two meshes
+    that split a sample see the whole of it between them.
+
+    Not finished: the drag source (Ksl, Us) and Fp still go to the centre
+    cell (momentumExchange), so the exchange is equal and opposite in total
+    but not cell by cell; a warning says so at start. In the packedBed
+    column the pressure drop is -1.8 % (Re 0.1) to -4.2 % (Re 360) from
+    Ergun and the column's Eq 12 balance is off by 1.1 % (centre: 2e-4).
+
+    Reference: CFDEMcoupling's dividedVoidFraction (Goniva et al. 2012,
+    Particuology 10:582-591, doi:10.1016/j.partic.2012.05.002), with a
+    lattice instead of its fixed point set.
+
+Usage
+    \verbatim
+    voidFractionModel   divided;
+    dividedCoeffs
+    {
+        pointsPerDiameter   4;
+        minVoidFraction     0.05;
+    }
+    \endverbatim
+
+    \table
+        Property          | Description                 | Required | Default
+        pointsPerDiameter | lattice points per diameter, 2..10 | no | 4
+        minVoidFraction   | lower clip of n [-], in [0, 1) | no    | 0.05
+    \endtable
+
+SourceFiles
+    divided.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef bpmVoidFractionModelsDivided_H
+#define bpmVoidFractionModelsDivided_H
+
+#include "voidFractionModel.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace bpm
+{
+namespace voidFractionModels
+{
+
+/*---------------------------------------------------------------------------*\
+                           Class divided Declaration
+\*---------------------------------------------------------------------------*/
+
+class divided
+:
+    public voidFractionModel
+{
+    // Private Data
+
+        //- Lattice points per diameter
+        const label pointsPerDiameter_;
+
+        //- Lower clip of the void fraction [-]
+        const scalar minVoidFraction_;
+
+        //- Offsets of the points from the centre, in radii
+        List<vector> offsets_;
+
+
+    // Private Member Functions
+
+        //- The cell holding p, starting at the particle's cell; -1 outside
+        label locate(const point& p, const label celli) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("divided");
+
+
+    // Constructors
+
+        divided(const dictionary& coeffs, const fvMesh& mesh);
+
+
+    //- Destructor
+    virtual ~divided() = default;
+
+
+    // Member Functions
+
+        //- Number of points per particle
+        label nPoints() const { return offsets_.size(); }
+
+        virtual void setVoidFraction
+        (
+            const couplingParticles& particles,
+            volScalarField& n
+        ) const;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace voidFractionModels
+} // End namespace bpm
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,129 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+Namespace
+    Foam::bpm::voidFractionModels
+
+Class
+    Foam::bpm::voidFractionModel
+
+Description
+    Base class of the void-fraction models: the fluid volume fraction n of
+    each cell from the particles located in the mesh (SPEC 5, paper Eq 11).
+    Selected by the keyword voidFractionModel of constant/couplingProperties;
+    the coefficients are in the sub-dictionary <model>Coeffs.
+
+Usage
+    constant/couplingProperties:
+    \verbatim
+    voidFractionModel   centre;
+    centreCoeffs        { minVoidFraction 0.05; }
+    \endverbatim
+
+    Models: centre, divided (first version), none.
+
+SourceFiles
+    voidFractionModel.C
+    voidFractionModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef bpmVoidFractionModel_H
+#define bpmVoidFractionModel_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+#include "couplingParticles.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace bpm
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class voidFractionModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class voidFractionModel
+{
+protected:
+
+    // Protected Data
+
+        //- The <model>Coeffs sub-dictionary (empty if absent)
+        const dictionary coeffs_;
+
+        const fvMesh& mesh_;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("voidFractionModel");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            voidFractionModel,
+            dictionary,
+            (const dictionary& coeffs, const fvMesh& mesh),
+            (coeffs, mesh)
+        );
+
+
+    // Constructors
+
+        voidFractionModel(const dictionary& coeffs, const fvMesh& mesh);
+
+        //- No copy construct
+        voidFractionModel(const voidFractionModel&) = delete;
+
+
+    // Selectors
+
+        //- The model named by the keyword voidFractionModel of
+        //  couplingDict, with its <model>Coeffs
+        static autoPtr<voidFractionModel> New
+        (
+            const dictionary& couplingDict,
+            const fvMesh& mesh
+        );
+
+
+    //- Destructor
+    virtual ~voidFractionModel() = default;
+
+
+    // Member Functions
+
+        //- Set n from the particles (n.correctBoundaryConditions() included)
+        virtual void setVoidFraction
+        (
+            const couplingParticles& particles,
+            volScalarField& n
+        ) const = 0;
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace bpm
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,39 @@
+// Porosity-weighted momentum (Eq 10, DPMFoam's UcEqn): n u is transported,
+// written in non-conservative form by subtracting U times the continuity
+// residual; the drag reaction -Ksl (U - Us) is split into an implicit part
+// (on the diagonal: stable at any Ksl dt/rho) and an explicit part. The
+// pressure gradient n grad(p)/rho and the body force n g enter as face
+// fluxes (as DPMFoam's phicForces), so that a hydrostatic state is kept
+// exactly.
+
+fvVectorMatrix UEqn
+(
+    fvm::ddt(n, U) + fvm::div(nPhi, U)
+  - fvm::Sp(fvc::ddt(n) + fvc::div(nPhi), U)
+  - fvm::laplacian(nf*nu, U)
+  - fvc::div(n*nu*dev2(T(fvc::grad(U))))
+ ==
+  - fvm::Sp(exchange.Ksl()/rho, U)
+  + exchange.Ksl()*exchange.Us()/rho
+);
+
+UEqn.relax();
+
+volScalarField rAU(1.0/UEqn.A());
+surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
+
+// Face flux of rAU n g
+surfaceScalarField phiForces("phiForces", nf*rAUf*(g & mesh.Sf()));
+
+if (pimple.momentumPredictor())
+{
+    solve
+    (
+        UEqn
+     ==
+        fvc::reconstruct
+        (
+            phiForces/rAUf - nf*fvc::snGrad(p)*mesh.magSf()/rho
+        )
+    );
+}

@@ -1,0 +1,103 @@
+// The fluid (SPEC 5, Eq 10): constant density and viscosity (read in
+// createFields.H), pressure p [Pa], interstitial velocity U, its face flux
+// phi, the void fraction n and the fluid-volume flux nPhi = n_f phi.
+
+const bpm::fluidProperties& fluid = fluidPtr();
+
+const dimensionedScalar& rho = fluid.rho();
+const dimensionedScalar& nu = fluid.nu();
+
+// Gravity, Eq 10's n g: constant/g if present, zero without it (the DEM's
+// gravity is set apart, in demProperties' integration dictionary)
+uniformDimensionedVectorField g
+(
+    IOobject
+    (
+        "g",
+        runTime.constant(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::NO_WRITE
+    ),
+    dimensionedVector("g", dimAcceleration, Zero)
+);
+
+Info<< "Fluid gravity g = " << g.value() << " m/s^2" << nl << endl;
+
+Info<< "Reading field p [Pa]\n" << endl;
+volScalarField p
+(
+    IOobject
+    (
+        "p",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+Info<< "Reading field U (interstitial velocity)\n" << endl;
+volVectorField U
+(
+    IOobject
+    (
+        "U",
+        runTime.timeName(),
+        mesh,
+        IOobject::MUST_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh
+);
+
+// Void fraction: computed from the particles (voidFractionModel)
+volScalarField n
+(
+    IOobject
+    (
+        "n",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::AUTO_WRITE
+    ),
+    mesh,
+    dimensionedScalar("one", dimless, 1.0),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+surfaceScalarField nf("nf", fvc::interpolate(n));
+
+Info<< "Reading/calculating face flux field phi\n" << endl;
+surfaceScalarField phi
+(
+    IOobject
+    (
+        "phi",
+        runTime.timeName(),
+        mesh,
+        IOobject::READ_IF_PRESENT,
+        IOobject::AUTO_WRITE
+    ),
+    fvc::flux(U)
+);
+
+surfaceScalarField nPhi
+(
+    IOobject
+    (
+        "nPhi",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    nf*phi
+);
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p.name());

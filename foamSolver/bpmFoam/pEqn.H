@@ -1,0 +1,55 @@
+// Pressure (model A of Zhou et al. 2010, as CFDEMcoupling's cfdemSolverPiso,
+// in DPMFoam's form): U = HbyA + rAU (n g - n grad(p)/rho), so the face flux
+// is phi = phiHbyA + phiForces - Dp snGrad(p) |Sf| with Dp = n_f rAU_f/rho,
+// and fluid continuity ddt(n) + div(n_f phi) = 0 gives the equation for p.
+// rAU, rAUf and phiForces come from UEqn.H.
+{
+    surfaceScalarField Dp("Dp", nf*rAUf/rho);
+
+    volVectorField HbyA(constrainHbyA(rAU*UEqn.H(), U, p));
+
+    surfaceScalarField phiHbyA
+    (
+        "phiHbyA",
+        fvc::flux(HbyA) + nf*rAUf*fvc::ddtCorr(U, phi)
+    );
+
+    if (p.needReference())
+    {
+        adjustPhi(phiHbyA, U, p);
+    }
+
+    phiHbyA += phiForces;
+
+    // Update the pressure BCs to ensure flux consistency
+    constrainPressure(p, U, phiHbyA, Dp);
+
+    while (pimple.correctNonOrthogonal())
+    {
+        fvScalarMatrix pEqn
+        (
+            fvm::laplacian(nf*Dp, p)
+         ==
+            fvc::div(nf*phiHbyA) + fvc::ddt(n)
+        );
+
+        pEqn.setReference(pRefCell, pRefValue);
+
+        pEqn.solve(mesh.solver(p.select(pimple.finalInnerIter())));
+
+        if (pimple.finalNonOrthogonalIter())
+        {
+            phi = phiHbyA - pEqn.flux()/nf;
+
+            p.relax();
+
+            U = HbyA
+              + rAU*fvc::reconstruct((phiForces - pEqn.flux()/nf)/rAUf);
+            U.correctBoundaryConditions();
+        }
+    }
+
+    nPhi = nf*phi;
+
+    #include "fluidContinuityErrs.H"
+}
