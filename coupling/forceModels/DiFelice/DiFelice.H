@@ -40,14 +40,15 @@ Usage
     \endtable
 
 SourceFiles
-    DiFelice.C
+    DiFelice.C, ../dragForce/dragForce.C (the particle loop)
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef bpmForceModelsDiFelice_H
 #define bpmForceModelsDiFelice_H
 
-#include "forceModel.H"
+#include "dragForce.H"
+#include "DiFelice.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -58,55 +59,16 @@ namespace bpm
 namespace forceModels
 {
 
-/*---------------------------------------------------------------------------*\
-                          Class DiFelice Declaration
-\*---------------------------------------------------------------------------*/
-
-class DiFelice
-:
-    public forceModel
+//- The law of coupling/correlations/DiFelice.hpp for dragForce
+struct DiFeliceLaw
 {
-    // Private Data
-
-        //- Name of the fluid velocity field
-        const word UName_;
-
-        //- Name of the void fraction field
-        const word nName_;
-
-
-public:
-
-    //- Runtime type information
-    TypeName("DiFelice");
-
-
-    // Constructors
-
-        DiFelice
-        (
-            const dictionary& coeffs,
-            const fvMesh& mesh,
-            const fluidProperties& fluid
-        );
-
-
-    //- Destructor
-    virtual ~DiFelice() = default;
-
-
-    // Member Functions
-
-        virtual void addForce
-        (
-            const couplingParticles& particles,
-            vectorField& force,
-            scalarField& beta
-        ) const;
+    static scalar betaPerVolume(const ::bpm::correlations::DragInput& in)
+    {
+        return ::bpm::correlations::diFelice::betaPerVolume(in);
+    }
 };
 
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+typedef dragForce<DiFeliceLaw> DiFelice;
 
 } // End namespace forceModels
 } // End namespace bpm

@@ -9,8 +9,6 @@ License
 #include "ErgunWenYu.H"
 #include "addToRunTimeSelectionTable.H"
 
-#include "ErgunWenYu.hpp"
-
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
 namespace Foam
@@ -19,67 +17,10 @@ namespace bpm
 {
 namespace forceModels
 {
-    defineTypeNameAndDebug(ErgunWenYu, 0);
+    defineTemplateTypeNameAndDebugWithName(ErgunWenYu, "ErgunWenYu", 0);
     addToRunTimeSelectionTable(forceModel, ErgunWenYu, dictionary);
 }
 }
-}
-
-
-// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
-
-Foam::bpm::forceModels::ErgunWenYu::ErgunWenYu
-(
-    const dictionary& coeffs,
-    const fvMesh& mesh,
-    const fluidProperties& fluid
-)
-:
-    forceModel(coeffs, mesh, fluid),
-    UName_(coeffs.getOrDefault<word>("U", "U")),
-    nName_(coeffs.getOrDefault<word>("n", "n"))
-{}
-
-
-// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
-
-void Foam::bpm::forceModels::ErgunWenYu::addForce
-(
-    const couplingParticles& particles,
-    vectorField& force,
-    scalarField& beta
-) const
-{
-    const volVectorField& U = mesh_.lookupObject<volVectorField>(UName_);
-    const volScalarField& n = mesh_.lookupObject<volScalarField>(nName_);
-
-    const scalar mu = fluid_.mu().value();
-    const scalar rho = fluid_.rho().value();
-
-    const labelList& cell = particles.cell();
-    const vectorField& v = particles.v();
-    const scalarField& d = particles.d();
-    const scalarField& V = particles.V();
-
-    forAll(cell, i)
-    {
-        const label c = cell[i];
-        if (c < 0)
-        {
-            continue;
-        }
-
-        const vector slip = U[c] - v[i];
-        const ::bpm::correlations::DragInput in
-        {
-            n[c], mag(slip), d[i], mu, rho
-        };
-        const scalar b =
-            ::bpm::correlations::ergunWenYu::betaPerVolume(in)*V[i];
-
-        force[i] += b*slip;
-        beta[i] += b;
-    }
 }
 
 

@@ -43,14 +43,15 @@ Usage
     \endtable
 
 SourceFiles
-    ErgunWenYu.C
+    ErgunWenYu.C, ../dragForce/dragForce.C (the particle loop)
 
 \*---------------------------------------------------------------------------*/
 
 #ifndef bpmForceModelsErgunWenYu_H
 #define bpmForceModelsErgunWenYu_H
 
-#include "forceModel.H"
+#include "dragForce.H"
+#include "ErgunWenYu.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -61,55 +62,16 @@ namespace bpm
 namespace forceModels
 {
 
-/*---------------------------------------------------------------------------*\
-                          Class ErgunWenYu Declaration
-\*---------------------------------------------------------------------------*/
-
-class ErgunWenYu
-:
-    public forceModel
+//- The law of coupling/correlations/ErgunWenYu.hpp for dragForce
+struct ErgunWenYuLaw
 {
-    // Private Data
-
-        //- Name of the fluid velocity field
-        const word UName_;
-
-        //- Name of the void fraction field
-        const word nName_;
-
-
-public:
-
-    //- Runtime type information
-    TypeName("ErgunWenYu");
-
-
-    // Constructors
-
-        ErgunWenYu
-        (
-            const dictionary& coeffs,
-            const fvMesh& mesh,
-            const fluidProperties& fluid
-        );
-
-
-    //- Destructor
-    virtual ~ErgunWenYu() = default;
-
-
-    // Member Functions
-
-        virtual void addForce
-        (
-            const couplingParticles& particles,
-            vectorField& force,
-            scalarField& beta
-        ) const;
+    static scalar betaPerVolume(const ::bpm::correlations::DragInput& in)
+    {
+        return ::bpm::correlations::ergunWenYu::betaPerVolume(in);
+    }
 };
 
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+typedef dragForce<ErgunWenYuLaw> ErgunWenYu;
 
 } // End namespace forceModels
 } // End namespace bpm
