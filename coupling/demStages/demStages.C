@@ -157,6 +157,20 @@ void Foam::bpm::demStages::setInitial(std::vector<dem::Wall>& walls) const
 }
 
 
+void Foam::bpm::demStages::setCurrent(const label i)
+{
+    if (i < -1 || i >= size())
+    {
+        FatalErrorInFunction
+            << "Stage index " << i << " out of range: there are " << size()
+            << " stages" << exit(FatalError);
+    }
+
+    current_ = i;
+    bondRequested_ = false;
+}
+
+
 bool Foam::bpm::demStages::update
 (
     const scalar t,

@@ -204,6 +204,10 @@ public:
         //- Index of the stage of the time step ending at t (-1: none)
         label stageOf(const scalar t, const scalar tolerance) const;
 
+        //- Set the current stage without applying anything (restart: the
+        //  walls' settings come with the DEM state); -1: none
+        void setCurrent(const label i);
+
         //- Apply the settings from the start to the walls
         void setInitial(std::vector<dem::Wall>& walls) const;
 

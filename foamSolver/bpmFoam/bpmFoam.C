@@ -35,7 +35,13 @@ Description
 
     Output: the usual log plus DEM lines; at each write time a row of
     postProcessing/dem/<startTime>/walls.dat (wall stresses and positions,
-    bonds, breaks) and, with the fluid, p, U, phi, n, Ksl, Us, Fp.
+    bonds, breaks), the DEM state <time>/uniform/dem.h5 and demControl
+    and, with the fluid, p, U, phi, n, Ksl, Us, Fp.
+
+    Restart (SPEC 7): a start time other than 0 (startFrom latestTime or
+    startTime) reads the DEM state from <startTime>/uniform/dem.h5 instead
+    of packing a sample (FatalError if it is missing) and continues the
+    loading programme at the stage it had reached.
 
 Usage
     \b bpmFoam [OPTION]
@@ -71,8 +77,10 @@ Usage
 
 #include "dem/Packing.hpp"
 #include "dem/World.hpp"
+#include "dem/io/StateFile.hpp"
 
 #include <chrono>
+#include <optional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

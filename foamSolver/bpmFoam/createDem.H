@@ -1,47 +1,64 @@
-// The DEM: pack the sample box, add its particles and six walls, bond the
-// contacts, apply the walls' settings from the start.
+// The DEM: at start time 0 pack the sample box, add its particles and six
+// walls, bond the contacts, apply the walls' settings from the start. At a
+// later start time (startFrom latestTime or startTime) read the whole DEM
+// state and the loading programme's position from the start time's
+// uniform/dem.h5 and uniform/demControl, written by demWrite.H (SPEC 7).
 
-if (runTime.startTime().value() != 0)
+const bool demRestart = runTime.startTime().value() > 0;
+
+const fileName demStateFile
+(
+    runTime.timePath()/"uniform"/"dem.h5"
+);
+
+if (demRestart && !isFile(demStateFile))
 {
-    WarningInFunction
-        << "Start time " << runTime.startTime().value() << " is not 0;"
-        << " the DEM state is not restarted yet: a new sample is packed"
-        << endl;
+    FatalErrorInFunction
+        << "Start time " << runTime.timeName() << " is not 0 but the DEM"
+        << " state file " << demStateFile << " does not exist:"
+        << " cannot restart the DEM (no new sample is packed)"
+        << exit(FatalError);
 }
 
-Info<< "Packing the sample box" << endl;
+std::optional<dem::Packing> packingPtr;
 
-const auto packStart = std::chrono::steady_clock::now();
-
-const dem::Packing packing = dem::packBox(demProperties.packing());
-
-Info<< "    " << label(packing.radius.size()) << " particles in "
-    << bpm::toFoam(packing.lo) << ' ' << bpm::toFoam(packing.hi)
-    << ", porosity " << packing.porosity << ", "
-    << std::chrono::duration<double>
-       (
-           std::chrono::steady_clock::now() - packStart
-       ).count()
-    << " s" << endl;
-
+if (!demRestart)
 {
-    // The fluid mesh must hold the sample
-    const boundBox sampleBox
-    (
-        bpm::toFoam(packing.lo), bpm::toFoam(packing.hi)
-    );
-    const boundBox& meshBox = mesh.bounds();
-    const scalar tol = 1e-6*mag(meshBox.span());
+    Info<< "Packing the sample box" << endl;
 
-    if
-    (
-        !meshBox.contains(sampleBox.min() + vector::uniform(tol))
-     || !meshBox.contains(sampleBox.max() - vector::uniform(tol))
-    )
+    const auto packStart = std::chrono::steady_clock::now();
+
+    packingPtr.emplace(dem::packBox(demProperties.packing()));
+    const dem::Packing& packing = *packingPtr;
+
+    Info<< "    " << label(packing.radius.size()) << " particles in "
+        << bpm::toFoam(packing.lo) << ' ' << bpm::toFoam(packing.hi)
+        << ", porosity " << packing.porosity << ", "
+        << std::chrono::duration<double>
+           (
+               std::chrono::steady_clock::now() - packStart
+           ).count()
+        << " s" << endl;
+
     {
-        WarningInFunction
-            << "The sample box " << sampleBox << " is not inside the mesh "
-            << meshBox << endl;
+        // The fluid mesh must hold the sample
+        const boundBox sampleBox
+        (
+            bpm::toFoam(packing.lo), bpm::toFoam(packing.hi)
+        );
+        const boundBox& meshBox = mesh.bounds();
+        const scalar tol = 1e-6*mag(meshBox.span());
+
+        if
+        (
+            !meshBox.contains(sampleBox.min() + vector::uniform(tol))
+         || !meshBox.contains(sampleBox.max() - vector::uniform(tol))
+        )
+        {
+            WarningInFunction
+                << "The sample box " << sampleBox
+                << " is not inside the mesh " << meshBox << endl;
+        }
     }
 }
 
@@ -53,66 +70,104 @@ dem::World demWorld
     std::uint64_t(demProperties.seed())
 );
 
-dem::addPacking
-(
-    demWorld,
-    packing,
-    demProperties.packing().density,
-    demProperties.wallFriction()
-);
-
-if
-(
-    demProperties.contact().stiffness
- == dem::ContactParameters::Stiffness::series
-)
+if (demRestart)
 {
-    const bpm::particleStiffnessParameters& k =
-        demProperties.particleStiffness();
+    Info<< "Reading the DEM state " << demStateFile << endl;
 
-    for (std::size_t i = 0; i < demWorld.particles().size(); ++i)
-    {
-        demWorld.setParticleStiffness(std::int32_t(i), k.normal, k.shear);
-    }
-}
+    dem::io::readState(demWorld, demStateFile);
 
-demProperties.stages().setInitial(demWorld.walls());
+    // The loading programme's position: the stage entered last (its wall
+    // settings and any bonding it did are part of the DEM state)
+    const IOdictionary demControl
+    (
+        IOobject
+        (
+            "demControl",
+            runTime.timeName(),
+            "uniform",
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
 
-demWorld.initialise();
+    demProperties.stages().setCurrent(demControl.get<label>("stage"));
 
-{
     const label nParticles = label(demWorld.particles().size());
 
-    Info<< "    coordination number "
-        << scalar(2*demWorld.nContacts())/max(nParticles, 1) << nl;
+    Info<< "    " << nParticles << " particles, " << label(demWorld.nBonds())
+        << " bonds, DEM t = " << demWorld.time() << " s, stage "
+        << (
+               demProperties.stages().current() >= 0
+             ? demProperties.stages().name(demProperties.stages().current())
+             : word("none")
+           )
+        << ", DEM time step " << demWorld.timeStep() << " s" << nl << endl;
+}
+else
+{
+    dem::addPacking
+    (
+        demWorld,
+        *packingPtr,
+        demProperties.packing().density,
+        demProperties.wallFriction()
+    );
 
-    if (demProperties.stages().bondAtStart())
+    if
+    (
+        demProperties.contact().stiffness
+     == dem::ContactParameters::Stiffness::series
+    )
     {
-        const label nBonds = label(demWorld.bondContacts());
+        const bpm::particleStiffnessParameters& k =
+            demProperties.particleStiffness();
 
-        Info<< "    " << nBonds << " bonds, "
-            << scalar(2*nBonds)/max(nParticles, 1) << " bonds per particle"
-            << nl;
-    }
-    else
-    {
-        Info<< "    no bonds at the start (bondAtStart no)" << nl;
+        for (std::size_t i = 0; i < demWorld.particles().size(); ++i)
+        {
+            demWorld.setParticleStiffness(std::int32_t(i), k.normal, k.shear);
+        }
     }
 
-    // The time step follows the bond stiffnesses
+    demProperties.stages().setInitial(demWorld.walls());
+
     demWorld.initialise();
 
-    Info<< "    DEM time step " << demWorld.timeStep() << " s ("
-        << runTime.deltaTValue()/demWorld.timeStep()
-        << " DEM steps per time step)" << nl << endl;
-
-    if (demWorld.timeStep() > runTime.deltaTValue())
     {
-        WarningInFunction
-            << "deltaT " << runTime.deltaTValue()
-            << " s is below the DEM time step " << demWorld.timeStep()
-            << " s: the DEM runs one step per time step at most and lags"
-            << endl;
+        const label nParticles = label(demWorld.particles().size());
+
+        Info<< "    coordination number "
+            << scalar(2*demWorld.nContacts())/max(nParticles, 1) << nl;
+
+        if (demProperties.stages().bondAtStart())
+        {
+            const label nBonds = label(demWorld.bondContacts());
+
+            Info<< "    " << nBonds << " bonds, "
+                << scalar(2*nBonds)/max(nParticles, 1) << " bonds per particle"
+                << nl;
+        }
+        else
+        {
+            Info<< "    no bonds at the start (bondAtStart no)" << nl;
+        }
+
+        // The time step follows the bond stiffnesses
+        demWorld.initialise();
+
+        Info<< "    DEM time step " << demWorld.timeStep() << " s ("
+            << runTime.deltaTValue()/demWorld.timeStep()
+            << " DEM steps per time step)" << nl << endl;
+
+        if (demWorld.timeStep() > runTime.deltaTValue())
+        {
+            WarningInFunction
+                << "deltaT " << runTime.deltaTValue()
+                << " s is below the DEM time step " << demWorld.timeStep()
+                << " s: the DEM runs one step per time step at most and lags"
+                << endl;
+        }
     }
 }
 
@@ -130,7 +185,28 @@ double demSeconds = 0;
 // Wall-clock start of the time loop, for the ETA
 const auto loopClockStart = std::chrono::steady_clock::now();
 
-demWallsTable.write
-(
-    demWorld.walls(), 0, label(demWorld.nBonds()), 0, 0, 0
-);
+// Breaks restored with the state count as before
+for (; nDemEventsCounted < demWorld.breaks().size(); ++nDemEventsCounted)
+{
+    if
+    (
+        demWorld.breaks()[nDemEventsCounted].mode
+     == dem::models::BreakMode::tension
+    )
+    {
+        ++nDemTension;
+    }
+    else
+    {
+        ++nDemShear;
+    }
+}
+
+// The row of the start time: at a restart it is the previous run's last
+if (!demRestart)
+{
+    demWallsTable.write
+    (
+        demWorld.walls(), 0, label(demWorld.nBonds()), 0, 0, 0
+    );
+}

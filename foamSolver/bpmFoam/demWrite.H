@@ -1,4 +1,6 @@
-// A row of the walls table at each write time
+// At each write time: a row of the walls table, and the DEM state for a
+// restart (SPEC 7): <time>/uniform/dem.h5 (libdem's whole state, written
+// atomically) and <time>/uniform/demControl (the stage entered last)
 if (runTime.writeTime())
 {
     demWallsTable.write
@@ -10,4 +12,27 @@ if (runTime.writeTime())
         nDemTension,
         nDemShear
     );
+
+    const fileName uniformDir(runTime.timePath()/"uniform");
+    mkDir(uniformDir);
+
+    dem::io::writeState(demWorld, uniformDir/"dem.h5");
+
+    IOdictionary demControl
+    (
+        IOobject
+        (
+            "demControl",
+            runTime.timeName(),
+            "uniform",
+            runTime,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+    demControl.add("stage", demProperties.stages().current());
+    demControl.add("demTime", demWorld.time());
+    demControl.add("demSteps", label(demWorld.stepCount()));
+    demControl.regIOobject::write();
 }
