@@ -33,16 +33,8 @@ Foam::bpm::voidFractionModels::centre::centre
 )
 :
     voidFractionModel(coeffs, mesh),
-    minVoidFraction_(coeffs.getOrDefault<scalar>("minVoidFraction", 0.05))
-{
-    if (minVoidFraction_ < 0 || minVoidFraction_ >= 1)
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "Entry 'minVoidFraction' in " << coeffs.name() << " is "
-            << minVoidFraction_ << "; expected a value in [0, 1)" << nl
-            << exit(FatalIOError);
-    }
-}
+    minVoidFraction_(readMinVoidFraction(coeffs))
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -66,30 +58,7 @@ void Foam::bpm::voidFractionModels::centre::setVoidFraction
         }
     }
 
-    scalarField& nI = n.primitiveFieldRef();
-    const scalarField& Vcell = mesh_.V();
-
-    label nClipped = 0;
-    forAll(nI, celli)
-    {
-        nI[celli] = 1 - solid[celli]/Vcell[celli];
-        if (nI[celli] < minVoidFraction_)
-        {
-            nI[celli] = minVoidFraction_;
-            ++nClipped;
-        }
-    }
-
-    n.correctBoundaryConditions();
-
-    if (nClipped)
-    {
-        WarningInFunction
-            << returnReduce(nClipped, sumOp<label>()) << " cells with a void"
-            << " fraction below minVoidFraction " << minVoidFraction_
-            << " were clipped: particle volume is not conserved there"
-            << endl;
-    }
+    setFromSolidVolume(solid, minVoidFraction_, n);
 }
 
 

@@ -59,20 +59,13 @@ Foam::bpm::voidFractionModels::divided::divided
 :
     voidFractionModel(coeffs, mesh),
     pointsPerDiameter_(coeffs.getOrDefault<label>("pointsPerDiameter", 4)),
-    minVoidFraction_(coeffs.getOrDefault<scalar>("minVoidFraction", 0.05))
+    minVoidFraction_(readMinVoidFraction(coeffs))
 {
     if (pointsPerDiameter_ < 2 || pointsPerDiameter_ > 10)
     {
         FatalIOErrorInFunction(coeffs)
             << "Entry 'pointsPerDiameter' in " << coeffs.name() << " is "
             << pointsPerDiameter_ << "; expected 2 to 10" << nl
-            << exit(FatalIOError);
-    }
-    if (minVoidFraction_ < 0 || minVoidFraction_ >= 1)
-    {
-        FatalIOErrorInFunction(coeffs)
-            << "Entry 'minVoidFraction' in " << coeffs.name() << " is "
-            << minVoidFraction_ << "; expected a value in [0, 1)" << nl
             << exit(FatalIOError);
     }
 
@@ -156,30 +149,7 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
         }
     }
 
-    scalarField& nI = n.primitiveFieldRef();
-    const scalarField& Vcell = mesh_.V();
-
-    label nClipped = 0;
-    forAll(nI, celli)
-    {
-        nI[celli] = 1 - solid[celli]/Vcell[celli];
-        if (nI[celli] < minVoidFraction_)
-        {
-            nI[celli] = minVoidFraction_;
-            ++nClipped;
-        }
-    }
-
-    n.correctBoundaryConditions();
-
-    if (nClipped)
-    {
-        WarningInFunction
-            << returnReduce(nClipped, sumOp<label>()) << " cells with a void"
-            << " fraction below minVoidFraction " << minVoidFraction_
-            << " were clipped: particle volume is not conserved there"
-            << endl;
-    }
+    setFromSolidVolume(solid, minVoidFraction_, n);
 }
 
 

@@ -65,6 +65,23 @@ protected:
         const fvMesh& mesh_;
 
 
+    // Protected Member Functions
+
+        //- The coefficient minVoidFraction (default 0.05), checked to lie
+        //  in [0, 1): FatalIOError naming the file and keyword otherwise
+        static scalar readMinVoidFraction(const dictionary& coeffs);
+
+        //- n = 1 - solid/V_cell, clipped below at minVoidFraction (with a
+        //  warning: the clipped cells do not conserve particle volume);
+        //  boundary conditions corrected
+        void setFromSolidVolume
+        (
+            const scalarField& solid,
+            const scalar minVoidFraction,
+            volScalarField& n
+        ) const;
+
+
 public:
 
     //- Runtime type information
