@@ -57,7 +57,9 @@ Foam::bpm::fluidProperties::fluidProperties(const objectRegistry& obr)
         )
     ),
     rho_("rho", dimDensity, readPositive(*this, "rho")),
-    nu_("nu", dimViscosity, 0)
+    nu_("nu", dimViscosity, 0),
+    compressibility_("compressibility", dimless/dimPressure, 0),
+    p0_("p0", dimPressure, 0)
 {
     const bool hasMu = found("mu");
     const bool hasNu = found("nu");
@@ -74,6 +76,31 @@ Foam::bpm::fluidProperties::fluidProperties(const objectRegistry& obr)
         hasNu
       ? readPositive(*this, "nu")
       : readPositive(*this, "mu")/rho_.value();
+
+    compressibility_.value() =
+        getOrDefault<scalar>("compressibility", 0);
+
+    if (!(compressibility_.value() >= 0))
+    {
+        FatalIOErrorInFunction(*this)
+            << "Entry 'compressibility' in " << name() << " is "
+            << compressibility_.value()
+            << "; expected c_f >= 0 [1/Pa] (0: incompressible)" << nl
+            << exit(FatalIOError);
+    }
+
+    if (compressible())
+    {
+        if (!found("p0"))
+        {
+            FatalIOErrorInFunction(*this)
+                << "With 'compressibility' " << compressibility_.value()
+                << " > 0 in " << name() << " the reference pressure 'p0' [Pa]"
+                << " (where rho = rho0) is needed" << nl
+                << exit(FatalIOError);
+        }
+        p0_.value() = get<scalar>("p0");
+    }
 }
 
 

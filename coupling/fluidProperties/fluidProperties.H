@@ -8,15 +8,33 @@ Class
     Foam::bpm::fluidProperties
 
 Description
-    The fluid's constant properties, read from constant/transportProperties:
-    the density rho and the viscosity, given either as the dynamic
-    viscosity mu or as the kinematic viscosity nu (not both).
+    The fluid's properties, read from constant/transportProperties: the
+    density rho and the viscosity, given either as the dynamic viscosity mu
+    or as the kinematic viscosity nu (not both), and optionally the
+    compressibility c_f of a weakly compressible fluid (SPEC 5):
+
+        rho(p) = rho0 (1 + c_f (p - p0)),    psi = d rho/d p = rho0 c_f
+
+    with rho0 = rho, the density at the reference pressure p0. c_f = 0 (the
+    default) is the paper's incompressible fluid and bpmFoam then solves
+    exactly the incompressible equations. c_f > 0 adds the storage term
+    d(n rho)/dt to the pressure equation (bpmFoam's pEqn.H), so that pore
+    pressure diffuses with D = k/(mu n c_f) instead of instantly.
+    Water: c_f ~ 4.6e-10 1/Pa; supercritical CO2 at 10-16 MPa and 40 C:
+    c_f ~ 1e-8 to 5e-8 1/Pa.
+
+    Units: p is bpmFoam's pressure in Pa (not kinematic), so c_f is in 1/Pa
+    and p0 in Pa.
 
 Usage
     constant/transportProperties:
     \verbatim
     rho     1000;       // [kg/m^3]
     mu      1e-3;       // [Pa s]   (or: nu 1e-6; [m^2/s])
+
+    // optional: weakly compressible
+    compressibility 4.6e-10;    // c_f [1/Pa], >= 0
+    p0              1e5;        // [Pa], where rho = rho0; needed if c_f > 0
     \endverbatim
 
     \table
@@ -24,6 +42,8 @@ Usage
         rho      | density [kg/m^3], > 0           | yes      |
         mu       | dynamic viscosity [Pa s], > 0   | mu or nu |
         nu       | kinematic viscosity [m^2/s], > 0 | mu or nu |
+        compressibility | c_f [1/Pa], >= 0          | no       | 0
+        p0       | reference pressure [Pa]         | if c_f > 0 |
     \endtable
 
 SourceFiles
@@ -60,6 +80,12 @@ class fluidProperties
         //- Kinematic viscosity [m^2/s]
         dimensionedScalar nu_;
 
+        //- Compressibility c_f [1/Pa]; 0: incompressible
+        dimensionedScalar compressibility_;
+
+        //- Reference pressure p0 [Pa], where rho = rho0 (0 if c_f = 0)
+        dimensionedScalar p0_;
+
 
 public:
 
@@ -75,8 +101,23 @@ public:
 
     // Member Functions
 
-        //- Density [kg/m^3]
+        //- Density [kg/m^3]; with c_f > 0 the density rho0 at p0
         const dimensionedScalar& rho() const { return rho_; }
+
+        //- Whether the fluid is weakly compressible (c_f > 0)
+        bool compressible() const { return compressibility_.value() > 0; }
+
+        //- Compressibility c_f [1/Pa]
+        const dimensionedScalar& compressibility() const
+        {
+            return compressibility_;
+        }
+
+        //- Reference pressure p0 [Pa]
+        const dimensionedScalar& p0() const { return p0_; }
+
+        //- psi = d rho/d p = rho0 c_f [kg/(m^3 Pa)]
+        dimensionedScalar psi() const { return rho_*compressibility_; }
 
         //- Kinematic viscosity [m^2/s]
         const dimensionedScalar& nu() const { return nu_; }

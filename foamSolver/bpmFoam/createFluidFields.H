@@ -1,11 +1,25 @@
-// The fluid (SPEC 5, Eq 10): constant density and viscosity (read in
+// The fluid (SPEC 5, Eq 10): constant viscosity and density rho (read in
 // createFields.H), pressure p [Pa], interstitial velocity U, its face flux
 // phi, the void fraction n and the fluid-volume flux nPhi = n_f phi.
+// Weakly compressible (c_f > 0 in transportProperties): the density field
+// rhoField = rho (1 + c_f (p - p0)) of the mass balance (pEqn.H); the
+// momentum equation keeps the constant rho (= rho0, see pEqn.H).
 
 const bpm::fluidProperties& fluid = fluidPtr();
 
 const dimensionedScalar& rho = fluid.rho();
 const dimensionedScalar& nu = fluid.nu();
+
+if (fluid.compressible())
+{
+    Info<< "Weakly compressible fluid: rho = " << rho.value()
+        << " (1 + " << fluid.compressibility().value() << " (p - "
+        << fluid.p0().value() << ")) kg/m^3, p in Pa" << nl << endl;
+}
+else
+{
+    Info<< "Incompressible fluid (compressibility 0)" << nl << endl;
+}
 
 // Gravity, Eq 10's n g: constant/g if present, zero without it (the DEM's
 // gravity is set apart, in demProperties' integration dictionary)
@@ -97,7 +111,31 @@ surfaceScalarField nPhi
     nf*phi
 );
 
+// The density of the mass balance [kg/m^3]; written only when compressible
+volScalarField rhoField
+(
+    IOobject
+    (
+        "rho",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        fluid.compressible() ? IOobject::AUTO_WRITE : IOobject::NO_WRITE
+    ),
+    rho*(1 + fluid.compressibility()*(p - fluid.p0()))
+);
+
+// A compressible fluid's storage term fixes the pressure level: no
+// reference cell. The old-time p is kept from the first step on (the
+// storage term's ddt(n, p))
 label pRefCell = 0;
 scalar pRefValue = 0.0;
-setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+if (fluid.compressible())
+{
+    p.oldTime();
+}
+else
+{
+    setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+}
 mesh.setFluxRequired(p.name());

@@ -3,6 +3,14 @@
 // is phi = phiHbyA + phiForces - Dp snGrad(p) |Sf| with Dp = n_f rAU_f/rho,
 // and fluid continuity ddt(n) + div(n_f phi) = 0 gives the equation for p.
 // rAU, rAUf and phiForces come from UEqn.H.
+// A weakly compressible fluid (c_f > 0) solves the mass balance with its
+// storage term instead: compressiblePEqn.H. With c_f = 0 (the default) the
+// incompressible block below runs unchanged.
+if (fluid.compressible())
+{
+    #include "compressiblePEqn.H"
+}
+else
 {
     surfaceScalarField Dp("Dp", nf*rAUf/rho);
 
