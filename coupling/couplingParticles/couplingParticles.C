@@ -85,6 +85,30 @@ void Foam::bpm::couplingParticles::update(const dem::Particles& particles)
         cell_[i] = locate(x_[i], iter.found() ? *iter : -1);
     }
 
+    // In parallel a particle on a processor face may be found by two
+    // processors: the lowest-numbered one couples it
+    if (Pstream::parRun())
+    {
+        labelList owner(n, labelMax);
+        forAll(cell_, i)
+        {
+            if (cell_[i] >= 0)
+            {
+                owner[i] = Pstream::myProcNo();
+            }
+        }
+        Pstream::listCombineGather(owner, minEqOp<label>());
+        Pstream::listCombineScatter(owner);
+
+        forAll(cell_, i)
+        {
+            if (cell_[i] >= 0 && owner[i] != Pstream::myProcNo())
+            {
+                cell_[i] = -1;
+            }
+        }
+    }
+
     lastCell_.clear();
     lastCell_.resize(2*n);
     for (label i = 0; i < n; ++i)
@@ -114,10 +138,33 @@ void Foam::bpm::couplingParticles::writeForces
 
     particles.fluidForce.resize(particles.size());
 
+    if (!Pstream::parRun())
+    {
+        forAll(force, i)
+        {
+            particles.fluidForce[i] =
+                cell_[i] >= 0 ? toDem(force[i]) : dem::Vec3{0, 0, 0};
+        }
+        return;
+    }
+
+    // Parallel: each particle's force comes from the one processor that
+    // couples it (zero from the others); the sum, computed on the master
+    // and sent to all, gives every copy of the DEM the same forces
+    List<vector> total(force.size(), Zero);
     forAll(force, i)
     {
-        particles.fluidForce[i] =
-            cell_[i] >= 0 ? toDem(force[i]) : dem::Vec3{0, 0, 0};
+        if (cell_[i] >= 0)
+        {
+            total[i] = force[i];
+        }
+    }
+    Pstream::listCombineGather(total, plusEqOp<vector>());
+    Pstream::listCombineScatter(total);
+
+    forAll(total, i)
+    {
+        particles.fluidForce[i] = toDem(total[i]);
     }
 }
 
@@ -152,11 +199,16 @@ Foam::label Foam::bpm::couplingParticles::nInside() const
 
 void Foam::bpm::couplingParticles::report(Ostream& os) const
 {
-    os  << "Coupling: " << nInside() << " of " << size()
-        << " particles in the mesh, volume " << volumeInside()
-        << " m^3; located (cumulative) " << nHint_
-        << " in the previous cell, " << nNeighbour_ << " in a neighbour, "
-        << nSearch_ << " by search (" << nOutside_ << " outside)" << endl;
+    // Totals over the processors (each particle is coupled by one)
+    os  << "Coupling: " << returnReduce(nInside(), sumOp<label>()) << " of "
+        << size() << " particles in the mesh, volume "
+        << returnReduce(volumeInside(), sumOp<scalar>())
+        << " m^3; located (cumulative) "
+        << returnReduce(nHint_, sumOp<label>()) << " in the previous cell, "
+        << returnReduce(nNeighbour_, sumOp<label>()) << " in a neighbour, "
+        << returnReduce(nSearch_, sumOp<label>()) << " by search ("
+        << returnReduce(nOutside_, sumOp<label>())
+        << " outside a processor's mesh)" << endl;
 }
 
 

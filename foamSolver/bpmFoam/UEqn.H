@@ -31,7 +31,7 @@ if (pimple.momentumPredictor())
     (
         UEqn
      ==
-        fvc::reconstruct
+        bpm::reconstruct
         (
             phiForces/rAUf - nf*fvc::snGrad(p)*mesh.magSf()/rho
         )

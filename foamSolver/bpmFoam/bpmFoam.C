@@ -62,6 +62,7 @@ Usage
 
 #include "fvCFD.H"
 #include "pimpleControl.H"
+#include "bpmReconstruct.H"
 #include "uniformDimensionedFields.H"
 
 #include "demProperties.H"
@@ -74,6 +75,7 @@ Usage
 #include "voidFractionModel.H"
 #include "forceModel.H"
 #include "momentumExchange.H"
+#include "injectionTable.H"
 
 #include "dem/Packing.hpp"
 #include "dem/World.hpp"
@@ -172,6 +174,22 @@ int main(int argc, char *argv[])
             }
 
             #include "couple.H"
+
+            // The borehole pressure of this fluid solution: the record of
+            // the injection, and the pressure stored with the breaks its
+            // forces cause in the next DEM sub-cycle
+            {
+                const scalar pBorehole = injection.boreholePressure(p);
+                demWorld.setEventPressure(pBorehole);
+                injection.write
+                (
+                    pBorehole,
+                    label(demWorld.nBonds()),
+                    nDemTension + nDemShear,
+                    nDemTension,
+                    nDemShear
+                );
+            }
 
             runTime.write();
 

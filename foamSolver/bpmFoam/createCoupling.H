@@ -14,3 +14,7 @@ scalarField particleBeta;
 double couplingSeconds = 0;
 
 Info<< nl;
+
+// The injection record (couplingProperties' optional `injection`
+// sub-dictionary: the borehole patch): postProcessing/injection/breaks.dat
+bpm::injectionTable injection(couplingProperties, mesh);

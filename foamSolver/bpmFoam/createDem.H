@@ -20,9 +20,30 @@ if (demRestart && !isFile(demStateFile))
         << exit(FatalError);
 }
 
+// At time 0 the DEM starts either from a bonded sample written by
+// bpmGenerateSample (sampleFile, e.g. "constant/sample.h5": a box with a
+// borehole, say) or from a packing of demProperties' sample box
+fileName demSampleFile;
+if (demProperties.readIfPresent("sampleFile", demSampleFile))
+{
+    demSampleFile.expand();
+    if (!demSampleFile.isAbsolute())
+    {
+        demSampleFile = runTime.globalPath()/demSampleFile;
+    }
+    if (!demRestart && !isFile(demSampleFile))
+    {
+        FatalIOErrorInFunction(demProperties)
+            << "Entry 'sampleFile': the sample state " << demSampleFile
+            << " does not exist (bpmGenerateSample writes it)"
+            << exit(FatalIOError);
+    }
+}
+const bool demFromSample = !demRestart && !demSampleFile.empty();
+
 std::optional<dem::Packing> packingPtr;
 
-if (!demRestart)
+if (!demRestart && !demFromSample)
 {
     Info<< "Packing the sample box" << endl;
 
@@ -70,7 +91,42 @@ dem::World demWorld
     std::uint64_t(demProperties.seed())
 );
 
-if (demRestart)
+if (demFromSample)
+{
+    Info<< "Reading the bonded sample " << demSampleFile << endl;
+
+    dem::io::readState(demWorld, demSampleFile);
+
+    if (demProperties.stages().bondAtStart())
+    {
+        Info<< "    (bondAtStart ignored: the sample is bonded already)"
+            << nl;
+    }
+
+    demProperties.stages().setInitial(demWorld.walls());
+
+    demWorld.initialise();
+
+    const label nParticles = label(demWorld.particles().size());
+
+    Info<< "    " << nParticles << " particles, " << label(demWorld.nBonds())
+        << " bonds, " << scalar(2*demWorld.nBonds())/max(nParticles, 1)
+        << " bonds per particle, coordination number "
+        << scalar(2*demWorld.nContacts())/max(nParticles, 1) << nl
+        << "    DEM time step " << demWorld.timeStep() << " s ("
+        << runTime.deltaTValue()/demWorld.timeStep()
+        << " DEM steps per time step)" << nl << endl;
+
+    if (demWorld.timeStep() > runTime.deltaTValue())
+    {
+        WarningInFunction
+            << "deltaT " << runTime.deltaTValue()
+            << " s is below the DEM time step " << demWorld.timeStep()
+            << " s: the DEM runs one step per time step at most and lags"
+            << endl;
+    }
+}
+else if (demRestart)
 {
     Info<< "Reading the DEM state " << demStateFile << endl;
 

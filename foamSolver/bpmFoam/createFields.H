@@ -2,11 +2,16 @@
 // is computed or written; whether the fluid is solved (couplingProperties;
 // the fluid fields are created in createFluidFields.H).
 
+// In parallel (decomposePar, mpirun -np N bpmFoam -parallel) the fluid is
+// decomposed and the DEM is not: every process runs the whole DEM, the
+// same steps on the same data, and couples the particles located in its
+// own cells; the fluid forces are summed over the processes
+// (couplingParticles), so every copy of the DEM gets the same forces.
 if (Pstream::parRun())
 {
-    FatalErrorInFunction
-        << "bpmFoam runs serial only for now: the DEM is not decomposed"
-        << exit(FatalError);
+    Info<< "Parallel: " << Pstream::nProcs() << " processes; the fluid"
+        << " is decomposed, the DEM is replicated on every process" << nl
+        << endl;
 }
 
 Info<< "Reading demProperties\n" << endl;

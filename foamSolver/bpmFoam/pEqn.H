@@ -44,7 +44,7 @@
             p.relax();
 
             U = HbyA
-              + rAU*fvc::reconstruct((phiForces - pEqn.flux()/nf)/rAUf);
+              + rAU*bpm::reconstruct((phiForces - pEqn.flux()/nf)/rAUf);
             U.correctBoundaryConditions();
         }
     }

@@ -1,0 +1,149 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+\*---------------------------------------------------------------------------*/
+
+#include "injectionTable.H"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+    // No file at all without an injection patch
+    Foam::dictionary tableOptions(const bool on)
+    {
+        Foam::dictionary dict;
+        dict.add("writePrecision", 10);
+        dict.add("writeToFile", on);
+        return dict;
+    }
+
+    Foam::label injectionPatch
+    (
+        const Foam::dictionary& couplingDict,
+        const Foam::fvMesh& mesh
+    )
+    {
+        using namespace Foam;
+
+        const dictionary* dictPtr = couplingDict.findDict("injection");
+        if (!dictPtr)
+        {
+            return -1;
+        }
+
+        const word patchName(dictPtr->get<word>("patch"));
+        const label patchi = mesh.boundaryMesh().findPatchID(patchName);
+
+        if (patchi < 0)
+        {
+            FatalIOErrorInFunction(*dictPtr)
+                << "Entry 'patch' in dictionary " << dictPtr->name()
+                << " has value " << patchName
+                << "; expected a patch of the mesh: "
+                << mesh.boundaryMesh().names()
+                << exit(FatalIOError);
+        }
+
+        return patchi;
+    }
+}
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::bpm::injectionTable::writeFileHeader()
+{
+    if (!active() || !writeToFile())
+    {
+        return;
+    }
+
+    OFstream& os = file();
+
+    writeHeader(os, "Injection: borehole pressure and cumulative bond breaks");
+    writeHeader
+    (
+        os,
+        "boreholePressure: area-weighted mean of p on the borehole patch"
+        " [Pa]; bonds: intact; broken/tension/shear: cumulative breaks"
+    );
+
+    writeCommented(os, "Time");
+    writeTabbed(os, "boreholePressure");
+    writeTabbed(os, "bonds");
+    writeTabbed(os, "broken");
+    writeTabbed(os, "tension");
+    writeTabbed(os, "shear");
+    os  << endl;
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::bpm::injectionTable::injectionTable
+(
+    const dictionary& couplingDict,
+    const fvMesh& mesh
+)
+:
+    bpmCompat::writeFile
+    (
+        mesh.time(),
+        "injection",
+        "breaks",
+        tableOptions(injectionPatch(couplingDict, mesh) >= 0)
+    ),
+    patchi_(injectionPatch(couplingDict, mesh))
+{
+    writeFileHeader();
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::scalar Foam::bpm::injectionTable::boreholePressure
+(
+    const volScalarField& p
+) const
+{
+    if (!active())
+    {
+        return 0;
+    }
+
+    const scalarField& magSf = p.mesh().magSf().boundaryField()[patchi_];
+    const scalarField& pp = p.boundaryField()[patchi_];
+
+    const scalar area = gSum(magSf);
+
+    return area > 0 ? gSum(pp*magSf)/area : 0;
+}
+
+
+void Foam::bpm::injectionTable::write
+(
+    const scalar boreholePressure,
+    const label nBonds,
+    const label nBroken,
+    const label nTension,
+    const label nShear
+)
+{
+    if (!active() || !writeToFile())
+    {
+        return;
+    }
+
+    OFstream& os = file();
+
+    writeCurrentTime(os);
+    os  << tab << boreholePressure << tab << nBonds << tab << nBroken
+        << tab << nTension << tab << nShear << endl;
+}
+
+
+// ************************************************************************* //
