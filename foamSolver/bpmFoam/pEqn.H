@@ -52,7 +52,7 @@ else
             p.relax();
 
             U = HbyA
-              + rAU*fvc::reconstruct((phiForces - pEqn.flux()/nf)/rAUf);
+              + rAU*bpm::reconstruct((phiForces - pEqn.flux()/nf)/rAUf);
             U.correctBoundaryConditions();
         }
     }
