@@ -10,6 +10,43 @@ License
 #include "demConversions.H"
 #include "mathematicalConstants.H"
 
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+const Foam::wordList& Foam::bpm::couplingParticles::interpolationSchemes()
+{
+    static const wordList names({"cell", "cellPoint"});
+    return names;
+}
+
+
+Foam::word Foam::bpm::couplingParticles::interpolationScheme
+(
+    const dictionary& couplingDict
+)
+{
+    const entry* eptr =
+        couplingDict.findEntry("interpolation", keyType::LITERAL);
+
+    if (!eptr)
+    {
+        return "cell";
+    }
+
+    const word scheme(eptr->isStream() ? eptr->get<word>() : word::null);
+
+    if (!interpolationSchemes().found(scheme))
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "Entry 'interpolation' in " << couplingDict.name()
+            << " is '" << scheme << "'; expected one of "
+            << flatOutput(interpolationSchemes()) << nl
+            << exit(FatalIOError);
+    }
+
+    return scheme;
+}
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::label Foam::bpm::couplingParticles::locate

@@ -21,6 +21,16 @@ Description
     Libdem may re-sort its particles (Morton order); the previous cells are
     kept by persistent particle id, so the re-sort costs nothing here.
 
+    Fluid fields at the particles (interpolate) come from OpenFOAM's
+    interpolation classes, selected by the keyword interpolation of
+    constant/couplingProperties:
+    \verbatim
+    interpolation   cell;       // default: the value of the centre's cell
+    interpolation   cellPoint;  // linear in the tets of the cell (cell
+                                // and point values): exact for a linear
+                                // field
+    \endverbatim
+
 SourceFiles
     couplingParticles.C
 
@@ -35,6 +45,8 @@ SourceFiles
 #include "labelList.H"
 #include "Map.H"
 #include "boundBox.H"
+#include "volFields.H"
+#include "interpolation.H"
 
 #include "dem/World.hpp"
 
@@ -89,6 +101,17 @@ class couplingParticles
 
 public:
 
+    // Static Member Functions
+
+        //- The interpolation schemes offered (OpenFOAM's names)
+        static const wordList& interpolationSchemes();
+
+        //- The keyword interpolation of couplingDict (default cell);
+        //  FatalIOError naming the file, the keyword and the valid names
+        //  for any other value
+        static word interpolationScheme(const dictionary& couplingDict);
+
+
     // Constructors
 
         //- Construct for a mesh, empty
@@ -129,8 +152,27 @@ public:
             //- Volume of the particles inside the mesh [m^3]
             scalar volumeInside() const;
 
+            //- Location counts (cumulative): found in the previous cell,
+            //  in one of its neighbours, by the mesh search, outside
+            label nHint() const { return nHint_; }
+            label nNeighbour() const { return nNeighbour_; }
+            label nSearch() const { return nSearch_; }
+            label nOutside() const { return nOutside_; }
+
             //- Report the location statistics
             void report(Ostream& os) const;
+
+
+        // Fluid fields at the particles
+
+            //- Field f at each particle centre with the interpolation
+            //  scheme (cell or cellPoint); Zero for particles outside
+            template<class Type>
+            tmp<Field<Type>> interpolate
+            (
+                const GeometricField<Type, fvPatchField, volMesh>& f,
+                const word& scheme
+            ) const;
 };
 
 
@@ -138,6 +180,12 @@ public:
 
 } // End namespace bpm
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "couplingParticlesTemplates.C"
+#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -8,6 +8,7 @@ License
 
 #include "couplingProperties.H"
 #include "Time.H"
+#include "couplingParticles.H"
 
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
@@ -25,13 +26,17 @@ Foam::bpm::couplingProperties::couplingProperties(const objectRegistry& obr)
         )
     ),
     fluid_(false),
-    evolveParticles_(true)
+    evolveParticles_(true),
+    interpolation_("cell")
 {
     if (headerOk())
     {
         fluid_ = getOrDefault<Switch>("fluid", true);
     }
     evolveParticles_ = getOrDefault<Switch>("evolveParticles", true);
+
+    // Checked here, before anything is computed or written
+    interpolation_ = couplingParticles::interpolationScheme(*this);
 }
 
 

@@ -21,6 +21,7 @@ Usage
     voidFractionModel   centre;
     centreCoeffs        { minVoidFraction 0.05; }
     forceModels         (ErgunWenYu pressureGradient);
+    interpolation       cell;
     \endverbatim
 
     \table
@@ -29,6 +30,7 @@ Usage
         evolveParticles   | step the DEM (no: a fixed bed)  | no  | yes
         voidFractionModel | centre, divided or none         | with fluid |
         forceModels       | list of force models            | with fluid |
+        interpolation     | fluid fields at the particles: cell or cellPoint | no | cell
     \endtable
     [1] off when the file is absent.
 
@@ -66,6 +68,9 @@ class couplingProperties
         //- Step the DEM
         bool evolveParticles_;
 
+        //- Interpolation of the fluid fields to the particles
+        word interpolation_;
+
 
 public:
 
@@ -79,6 +84,9 @@ public:
 
         bool fluid() const { return fluid_; }
         bool evolveParticles() const { return evolveParticles_; }
+
+        //- The interpolation scheme of the force models (cell, cellPoint)
+        const word& interpolation() const { return interpolation_; }
 };
 
 

@@ -64,10 +64,19 @@ Foam::bpm::momentumExchange::momentumExchange(const fvMesh& mesh)
 void Foam::bpm::momentumExchange::update
 (
     const couplingParticles& particles,
+    const particleCellWeights& weights,
     const vectorField& force,
     const scalarField& beta
 )
 {
+    if (weights.size() != particles.size())
+    {
+        FatalErrorInFunction
+            << "Cell weights of " << weights.size() << " particles for "
+            << particles.size() << " coupled particles"
+            << exit(FatalError);
+    }
+
     scalarField& K = Ksl_.primitiveFieldRef();
     vectorField& Us = Us_.primitiveFieldRef();
     vectorField& Fp = Fp_.primitiveFieldRef();
@@ -76,17 +85,17 @@ void Foam::bpm::momentumExchange::update
     Us = Zero;
     Fp = Zero;
 
-    const labelList& cell = particles.cell();
     const vectorField& v = particles.v();
 
-    forAll(cell, i)
+    forAll(v, i)
     {
-        const label c = cell[i];
-        if (c >= 0)
+        for (label k = weights.begin(i); k < weights.end(i); ++k)
         {
-            K[c] += beta[i];
-            Us[c] += beta[i]*v[i];
-            Fp[c] += force[i];
+            const label c = weights.cell(k);
+            const scalar w = weights.weight(k);
+            K[c] += w*beta[i];
+            Us[c] += w*beta[i]*v[i];
+            Fp[c] += w*force[i];
         }
     }
 

@@ -9,16 +9,25 @@ Class
 
 Description
     The cell fields of the particle-fluid momentum exchange, from the
-    particles' fluid forces F_i and drag coefficients beta_i (forceModels):
+    particles' fluid forces F_i and drag coefficients beta_i (forceModels),
+    spread over cells with the void-fraction model's shares w_ic
+    (particleCellWeights; centre: 1 in the centre's cell):
 
-        Ksl = sum_{i in c} beta_i/V_c                    [kg/(m^3 s)]
-        Us  = sum_{i in c} beta_i v_i/sum_{i in c} beta_i       [m/s]
-        Fp  = sum_{i in c} F_i/V_c                       [N/m^3]
+        Ksl = sum_i w_ic beta_i/V_c                      [kg/(m^3 s)]
+        Us  = sum_i w_ic beta_i v_i/sum_i w_ic beta_i           [m/s]
+        Fp  = sum_i w_ic F_i/V_c                         [N/m^3]
 
-    so that the drag the fluid loses in cell c, sum_i beta_i (U_c - v_i)/V_c,
-    is Ksl (U - Us): bpmFoam's UEqn takes it as the semi-implicit source
+    Written at each write time as Ksl (the drag coefficient field), Us
+    (the particle velocity the drag acts against) and Fp (the particle
+    force field: the fluid force on the particles per unit volume; the
+    fluid receives -Fp through its drag and pressure terms). Since the
+    shares of a particle sum to 1, sum_c Fp V_c = sum_i F_i and
+    sum_c Ksl V_c = sum_i beta_i.
+
+    so that the drag the fluid loses in cell c, sum_i w_ic beta_i
+    (U_c - v_i)/V_c, is Ksl (U - Us): bpmFoam's UEqn takes it as the semi-implicit source
     -Ksl U (implicit) + Ksl Us (explicit), equal and opposite to the drag
-    on the particles. Ksl, Us and Fp are written at each write time.
+    on the particles.
 
 SourceFiles
     momentumExchange.C
@@ -31,6 +40,7 @@ SourceFiles
 #include "volFields.H"
 
 #include "couplingParticles.H"
+#include "particleCellWeights.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -72,6 +82,7 @@ public:
         void update
         (
             const couplingParticles& particles,
+            const particleCellWeights& weights,
             const vectorField& force,
             const scalarField& beta
         );

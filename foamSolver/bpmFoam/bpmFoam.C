@@ -74,6 +74,7 @@ Usage
 #include "voidFractionModel.H"
 #include "forceModel.H"
 #include "momentumExchange.H"
+#include "demOutput.H"
 
 #include "dem/Packing.hpp"
 #include "dem/World.hpp"
@@ -105,6 +106,7 @@ int main(int argc, char *argv[])
     {
 
     #include "createDem.H"
+    #include "createDemOutput.H"
 
     if (!couplingProperties.fluid())
     {
@@ -177,7 +179,12 @@ int main(int argc, char *argv[])
 
             #include "demWrite.H"
 
-            Info<< "Coupling: " << couplingSeconds << " s in total" << nl;
+            Info<< "Coupling: " << couplingSeconds << " s in total ("
+                << nCouplings << " exchanges: location "
+                << couplingLocationSeconds << " s, void fraction "
+                << couplingVoidFractionSeconds << " s, forces "
+                << couplingForceSeconds << " s); DEM " << demSeconds
+                << " s" << nl;
             runTime.printExecutionTime(Info);
         }
 

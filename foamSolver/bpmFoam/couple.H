@@ -1,14 +1,29 @@
 // One exchange (SPEC 5): locate the particles in the cells, the void
 // fraction n, the fluid forces on the particles (held constant by the DEM
 // until the next exchange) and the fields of the fluid's drag source.
+// The bond breaks of the DEM sub-cycle just run are taken first, with the
+// pressure the sub-cycle saw. Wall-clock time of each part is summed
+// (coupling log line, doc/performance.md).
 {
-    const auto start = std::chrono::steady_clock::now();
+    using clock = std::chrono::steady_clock;
+    const auto seconds = [](clock::time_point a, clock::time_point b)
+    {
+        return std::chrono::duration<double>(b - a).count();
+    };
+
+    demOutput.collectBreaks(demWorld);
+
+    const auto t0 = clock::now();
 
     couplingParticles.update(demWorld.particles());
+
+    const auto t1 = clock::now();
 
     voidFraction->setVoidFraction(couplingParticles, n);
     nf = fvc::interpolate(n);
     nPhi = nf*phi;
+
+    const auto t2 = clock::now();
 
     particleForce.setSize(couplingParticles.size());
     particleBeta.setSize(couplingParticles.size());
@@ -23,12 +38,19 @@
         );
     }
 
-    exchange.update(couplingParticles, particleForce, particleBeta);
+    exchange.update
+    (
+        couplingParticles, voidFraction->weights(), particleForce,
+        particleBeta
+    );
 
     couplingParticles.writeForces(particleForce, demWorld.particles());
 
-    couplingSeconds += std::chrono::duration<double>
-    (
-        std::chrono::steady_clock::now() - start
-    ).count();
+    const auto t3 = clock::now();
+
+    couplingLocationSeconds += seconds(t0, t1);
+    couplingVoidFractionSeconds += seconds(t1, t2);
+    couplingForceSeconds += seconds(t2, t3);
+    couplingSeconds += seconds(t0, t3);
+    ++nCouplings;
 }

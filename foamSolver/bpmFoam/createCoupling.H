@@ -10,7 +10,13 @@ bpm::momentumExchange exchange(mesh);
 vectorField particleForce;
 scalarField particleBeta;
 
-// Seconds spent in the coupling (location, void fraction, forces)
+// Seconds spent in the coupling (location, void fraction, forces) and in
+// its parts: location; void fraction (with n_f, nPhi); forces (models,
+// exchange fields, copy into libdem)
 double couplingSeconds = 0;
+double couplingLocationSeconds = 0;
+double couplingVoidFractionSeconds = 0;
+double couplingForceSeconds = 0;
+label nCouplings = 0;
 
 Info<< nl;

@@ -1,8 +1,15 @@
-// At each write time: a row of the walls table, and the DEM state for a
-// restart (SPEC 7): <time>/uniform/dem.h5 (libdem's whole state, written
-// atomically) and <time>/uniform/demControl (the stage entered last)
+// Each step: the new bond breaks into breaks.dat (with the fluid they were
+// already taken, with their cells' pressure, in couple.H).
+// At each write time: a row of the walls table, the particle and broken-
+// bond clouds (lagrangian/dem, lagrangian/brokenBonds), and the DEM state
+// for a restart (SPEC 7): <time>/uniform/dem.h5 (libdem's whole state,
+// written atomically) and <time>/uniform/demControl (the stage entered last)
+demOutput.collectBreaks(demWorld);
+
 if (runTime.writeTime())
 {
+    demOutput.write(demWorld);
+
     demWallsTable.write
     (
         demWorld.walls(),

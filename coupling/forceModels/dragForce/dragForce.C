@@ -45,18 +45,20 @@ void Foam::bpm::forceModels::dragForce<Law>::addForce
     const scalarField& d = particles.d();
     const scalarField& V = particles.V();
 
+    const vectorField Up(particles.interpolate(U, interpolation_));
+    const scalarField np(particles.interpolate(n, interpolation_));
+
     forAll(cell, i)
     {
-        const label c = cell[i];
-        if (c < 0)
+        if (cell[i] < 0)
         {
             continue;
         }
 
-        const vector slip = U[c] - v[i];
+        const vector slip = Up[i] - v[i];
         const ::bpm::correlations::DragInput in
         {
-            n[c], mag(slip), d[i], mu, rho
+            np[i], mag(slip), d[i], mu, rho
         };
         const scalar b = Law::betaPerVolume(in)*V[i];
 

@@ -8,12 +8,17 @@ Class
     Foam::bpm::forceModels::dragForce
 
 Description
-    The particle loop shared by the drag laws: for each particle i in cell c,
-    w = |U_c - v_i|,
-        beta_i = Law::betaPerVolume(n_c, w, d_i, mu, rho) V_i
-        F_i = beta_i (U_c - v_i)
+    The particle loop shared by the drag laws: for each particle i in the
+    mesh, with U_i and n_i the fluid velocity and void fraction at its
+    centre (the couplingProperties interpolation: cell value or cellPoint),
+    w = |U_i - v_i|,
+        beta_i = Law::betaPerVolume(n_i, w, d_i, mu, rho) V_i
+        F_i = beta_i (U_i - v_i)
     with U the interstitial fluid velocity and n the void fraction; the
-    fluid gets the reaction through beta (bpm::momentumExchange). Law is a
+    fluid gets the reaction through beta (bpm::momentumExchange), as
+    -beta_i (U_c - v_i) in the cells of the particle: with cellPoint the
+    particle's drag and the fluid's reaction differ by beta_i (U_i - U_c),
+    the price of the semi-implicit source (CFDEMcoupling does the same). Law is a
     formula of coupling/correlations/ wrapped in a struct with a static
     betaPerVolume; each law is its own model folder (ErgunWenYu, DiFelice)
     that names the instantiation and adds it to the selection table.

@@ -31,7 +31,8 @@ Foam::bpm::forceModel::forceModel
 :
     coeffs_(coeffs),
     mesh_(mesh),
-    fluid_(fluid)
+    fluid_(fluid),
+    interpolation_("cell")
 {}
 
 

@@ -19,8 +19,11 @@ Description
 
     A model asks the mesh's registry for the fields it needs (by the names in
     its coefficients) and takes the fluid's constants from
-    bpm::fluidProperties. Fluid quantities are the cell values of the cell
-    holding the particle's centre (no interpolation yet).
+    bpm::fluidProperties. Fluid quantities at a particle come from
+    couplingParticles::interpolate with the scheme of the keyword
+    interpolation of constant/couplingProperties (cell: the value of the
+    cell holding the centre, default; cellPoint: linear in the cell's
+    tets).
 
     The list is the keyword forceModels of constant/couplingProperties; each
     model's coefficients are in <model>Coeffs.
@@ -76,6 +79,10 @@ protected:
         const fvMesh& mesh_;
 
         const fluidProperties& fluid_;
+
+        //- Interpolation of the fluid fields to the particles (cell,
+        //  cellPoint), the couplingProperties keyword interpolation
+        word interpolation_;
 
 
 public:

@@ -33,7 +33,7 @@ Foam::autoPtr<Foam::bpm::forceModel> Foam::bpm::forceModel::New
         ) << exit(FatalIOError);
     }
 
-    return autoPtr<forceModel>
+    autoPtr<forceModel> model
     (
         cstrIter()
         (
@@ -42,6 +42,10 @@ Foam::autoPtr<Foam::bpm::forceModel> Foam::bpm::forceModel::New
             fluid
         )
     );
+    model->interpolation_ =
+        couplingParticles::interpolationScheme(couplingDict);
+
+    return model;
 }
 
 

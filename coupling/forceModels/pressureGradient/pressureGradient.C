@@ -54,11 +54,13 @@ void Foam::bpm::forceModels::pressureGradient::addForce
     const labelList& cell = particles.cell();
     const scalarField& V = particles.V();
 
+    const vectorField gradPp(particles.interpolate(gradP, interpolation_));
+
     forAll(cell, i)
     {
         if (cell[i] >= 0)
         {
-            force[i] -= V[i]*gradP[cell[i]];
+            force[i] -= V[i]*gradPp[i];
         }
     }
 }

@@ -43,7 +43,7 @@ void Foam::bpm::voidFractionModels::centre::setVoidFraction
 (
     const couplingParticles& particles,
     volScalarField& n
-) const
+)
 {
     scalarField solid(mesh_.nCells(), Zero);
 
@@ -59,6 +59,8 @@ void Foam::bpm::voidFractionModels::centre::setVoidFraction
     }
 
     setFromSolidVolume(solid, minVoidFraction_, n);
+
+    setCentreWeights(particles);
 }
 
 

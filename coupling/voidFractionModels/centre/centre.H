@@ -88,7 +88,7 @@ public:
         (
             const couplingParticles& particles,
             volScalarField& n
-        ) const;
+        );
 };
 
 

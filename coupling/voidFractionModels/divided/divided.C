@@ -95,13 +95,6 @@ Foam::bpm::voidFractionModels::divided::divided
 
     Info<< "    divided: " << offsets_.size() << " points per particle"
         << endl;
-
-    WarningInFunction
-        << "voidFractionModel divided: n is divided among the cells a"
-        << " particle overlaps, but the drag source (Ksl, Us) and the force"
-        << " field Fp are still assigned to the cell of the particle's"
-        << " centre; the exchange is equal and opposite in total only."
-        << " Use centre for validated runs." << endl;
 }
 
 
@@ -111,7 +104,7 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
 (
     const couplingParticles& particles,
     volScalarField& n
-) const
+)
 {
     scalarField solid(mesh_.nCells(), Zero);
 
@@ -123,6 +116,12 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
 
     const boundBox& bounds = mesh_.bounds();
 
+    weights_.clear();
+
+    // Cells of one particle's points and their counts (at most M)
+    DynamicList<label> pointCells(offsets_.size());
+    DynamicList<label> pointCounts(offsets_.size());
+
     forAll(cell, i)
     {
         const scalar r = 0.5*d[i];
@@ -131,8 +130,13 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
         // part of it inside the mesh counts (no bias at a cut boundary)
         if (cell[i] < 0 && !bounds.overlaps(x[i], r*r))
         {
+            weights_.endParticle();
             continue;
         }
+
+        pointCells.clear();
+        pointCounts.clear();
+        label nIn = 0;
 
         for (const vector& c : offsets_)
         {
@@ -145,8 +149,38 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
             if (celli >= 0)
             {
                 solid[celli] += share*V[i];
+
+                ++nIn;
+                const label k = pointCells.find(celli);
+                if (k < 0)
+                {
+                    pointCells.append(celli);
+                    pointCounts.append(1);
+                }
+                else
+                {
+                    ++pointCounts[k];
+                }
             }
         }
+
+        // The momentum of a coupled particle goes to the cells of its
+        // points inside the mesh, in the shares of its volume there
+        // (normalised: all of the particle's force reaches the fluid)
+        if (cell[i] >= 0)
+        {
+            if (nIn == 0)
+            {
+                // Every point outside: possible only for a particle
+                // smaller than the lattice spacing at a boundary
+                weights_.append(cell[i], 1);
+            }
+            forAll(pointCells, k)
+            {
+                weights_.append(pointCells[k], scalar(pointCounts[k])/nIn);
+            }
+        }
+        weights_.endParticle();
     }
 
     setFromSolidVolume(solid, minVoidFraction_, n);

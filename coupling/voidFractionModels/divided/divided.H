@@ -22,11 +22,16 @@ Description
     is the lattice estimate of the particle volume inside it, and two meshes
     that split a sample see the whole of it between them.
 
-    Not finished: the drag source (Ksl, Us) and Fp still go to the centre
-    cell (momentumExchange), so the exchange is equal and opposite in total
-    but not cell by cell; a warning says so at start. In the packedBed
-    column the pressure drop is -1.8 % (Re 0.1) to -4.2 % (Re 360) from
-    Ergun and the column's Eq 12 balance is off by 1.1 % (centre: 2e-4).
+    The momentum exchange uses the same split: the drag coefficient and the
+    fluid force of a particle centred in the mesh go to the cells of its
+    lattice points inside the mesh, in proportion to the points in each
+    (bpm::particleCellWeights, bpm::momentumExchange), so the fluid's drag
+    source and Fp are the particles' forces cell by cell, and their sums
+    over the cells equal the sums over the particles to round-off.
+
+    Points are located from the centre's cell (the cell, then its
+    neighbours, then the mesh search); for particles centred outside the
+    mesh but overlapping it, by the mesh search.
 
     Reference: CFDEMcoupling's dividedVoidFraction (Goniva et al. 2012,
     Particuology 10:582-591, doi:10.1016/j.partic.2012.05.002), with a
@@ -117,7 +122,7 @@ public:
         (
             const couplingParticles& particles,
             volScalarField& n
-        ) const;
+        );
 };
 
 

@@ -40,12 +40,16 @@ Foam::bpm::voidFractionModels::noVoidFraction::noVoidFraction
 
 void Foam::bpm::voidFractionModels::noVoidFraction::setVoidFraction
 (
-    const couplingParticles&,
+    const couplingParticles& particles,
     volScalarField& n
-) const
+)
 {
     n.primitiveFieldRef() = 1;
     n.correctBoundaryConditions();
+
+    // The drag still acts (on the particles and, in reaction, on the fluid
+    // of the centre cell)
+    setCentreWeights(particles);
 }
 
 

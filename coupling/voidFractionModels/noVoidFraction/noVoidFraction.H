@@ -64,7 +64,7 @@ public:
         (
             const couplingParticles& particles,
             volScalarField& n
-        ) const;
+        );
 };
 
 

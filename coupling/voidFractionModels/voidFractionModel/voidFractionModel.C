@@ -52,6 +52,24 @@ Foam::scalar Foam::bpm::voidFractionModel::readMinVoidFraction
 }
 
 
+void Foam::bpm::voidFractionModel::setCentreWeights
+(
+    const couplingParticles& particles
+)
+{
+    weights_.clear();
+
+    for (const label celli : particles.cell())
+    {
+        if (celli >= 0)
+        {
+            weights_.append(celli, 1);
+        }
+        weights_.endParticle();
+    }
+}
+
+
 void Foam::bpm::voidFractionModel::setFromSolidVolume
 (
     const scalarField& solid,

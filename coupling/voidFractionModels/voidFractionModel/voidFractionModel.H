@@ -23,7 +23,7 @@ Usage
     centreCoeffs        { minVoidFraction 0.05; }
     \endverbatim
 
-    Models: centre, divided (first version), none.
+    Models: centre, divided, none.
 
 SourceFiles
     voidFractionModel.C
@@ -41,6 +41,7 @@ SourceFiles
 #include "autoPtr.H"
 
 #include "couplingParticles.H"
+#include "particleCellWeights.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -64,8 +65,16 @@ protected:
 
         const fvMesh& mesh_;
 
+        //- The cells and shares of each particle of the last
+        //  setVoidFraction, for the momentum exchange
+        particleCellWeights weights_;
+
 
     // Protected Member Functions
+
+        //- Weights of the centre cell: one entry of share 1 for each
+        //  particle inside the mesh
+        void setCentreWeights(const couplingParticles& particles);
 
         //- The coefficient minVoidFraction (default 0.05), checked to lie
         //  in [0, 1): FatalIOError naming the file and keyword otherwise
@@ -126,11 +135,15 @@ public:
     // Member Functions
 
         //- Set n from the particles (n.correctBoundaryConditions() included)
+        //  and the particles' cell weights
         virtual void setVoidFraction
         (
             const couplingParticles& particles,
             volScalarField& n
-        ) const = 0;
+        ) = 0;
+
+        //- The cells and shares of each particle (from setVoidFraction)
+        const particleCellWeights& weights() const { return weights_; }
 };
 
 
