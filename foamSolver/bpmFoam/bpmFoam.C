@@ -184,6 +184,10 @@ int main(int argc, char *argv[])
                 << couplingLocationSeconds << " s, void fraction "
                 << couplingVoidFractionSeconds << " s, forces "
                 << couplingForceSeconds << " s); DEM " << demSeconds
+                << " s; wall " << std::chrono::duration<double>
+                   (
+                       std::chrono::steady_clock::now() - loopClockStart
+                   ).count()
                 << " s" << nl;
             runTime.printExecutionTime(Info);
         }

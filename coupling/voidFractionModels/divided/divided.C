@@ -29,23 +29,59 @@ namespace voidFractionModels
 Foam::label Foam::bpm::voidFractionModels::divided::locate
 (
     const point& p,
-    const label celli
+    const label celli,
+    const label lastCelli
 ) const
 {
-    if (mesh_.pointInCell(p, celli))
+    // Face planes: the cells of the centre's neighbourhood are tried in
+    // turn, so a point gets the first that holds it (exactly one for
+    // convex cells); the tet test of the mesh search only as the fallback
+    constexpr auto mode = polyMesh::FACE_PLANES;
+
+    if (lastCelli >= 0 && mesh_.pointInCell(p, lastCelli, mode))
+    {
+        return lastCelli;
+    }
+
+    if (celli != lastCelli && mesh_.pointInCell(p, celli, mode))
     {
         return celli;
     }
 
     for (const label nbr : mesh_.cellCells()[celli])
     {
-        if (mesh_.pointInCell(p, nbr))
+        if (nbr != lastCelli && mesh_.pointInCell(p, nbr, mode))
         {
             return nbr;
         }
     }
 
     return mesh_.bounds().contains(p) ? mesh_.findCell(p) : -1;
+}
+
+
+bool Foam::bpm::voidFractionModels::divided::sphereInCell
+(
+    const point& x,
+    const scalar r,
+    const label celli
+) const
+{
+    const vectorField& Sf = mesh_.faceAreas();
+    const vectorField& Cf = mesh_.faceCentres();
+    const labelList& own = mesh_.faceOwner();
+
+    for (const label facei : mesh_.cells()[celli])
+    {
+        // Distance from x to the face's plane, positive inside the cell
+        const scalar dist =
+            ((Cf[facei] - x) & Sf[facei])/mag(Sf[facei]);
+        if ((own[facei] == celli ? dist : -dist) < r)
+        {
+            return false;
+        }
+    }
+    return true;
 }
 
 
@@ -134,17 +170,29 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
             continue;
         }
 
+        // The whole sphere in its centre's cell (the common case with
+        // cells several diameters wide): every point is there
+        if (cell[i] >= 0 && sphereInCell(x[i], r, cell[i]))
+        {
+            solid[cell[i]] += V[i];
+            weights_.append(cell[i], 1);
+            weights_.endParticle();
+            continue;
+        }
+
         pointCells.clear();
         pointCounts.clear();
         label nIn = 0;
+        label lastCelli = -1;
 
         for (const vector& c : offsets_)
         {
             const point p(x[i] + r*c);
             const label celli =
                 cell[i] >= 0
-              ? locate(p, cell[i])
+              ? locate(p, cell[i], lastCelli)
               : (bounds.contains(p) ? mesh_.findCell(p) : -1);
+            lastCelli = celli;
 
             if (celli >= 0)
             {

@@ -29,9 +29,15 @@ Description
     source and Fp are the particles' forces cell by cell, and their sums
     over the cells equal the sums over the particles to round-off.
 
-    Points are located from the centre's cell (the cell, then its
-    neighbours, then the mesh search); for particles centred outside the
-    mesh but overlapping it, by the mesh search.
+    Points are located from the centre's cell (the previous point's cell,
+    the centre's cell and its neighbours with the face-plane test, then the
+    mesh search); for particles centred outside the
+    mesh but overlapping it, by the mesh search. A sphere whose distance to
+    every face plane of its centre's cell is at least its radius lies
+    wholly in that cell: its volume and momentum go there without locating
+    the points (the common case when cells are several diameters wide;
+    packedBed: the void fraction step went from 106 to a few ms per
+    exchange).
 
     Reference: CFDEMcoupling's dividedVoidFraction (Goniva et al. 2012,
     Particuology 10:582-591, doi:10.1016/j.partic.2012.05.002), with a
@@ -94,8 +100,25 @@ class divided
 
     // Private Member Functions
 
-        //- The cell holding p, starting at the particle's cell; -1 outside
-        label locate(const point& p, const label celli) const;
+        //- The cell holding p: the cell of the particle's previous point
+        //  (lastCelli, -1 for none), the centre's cell celli, its
+        //  neighbours, then the mesh search; -1 outside
+        label locate
+        (
+            const point& p,
+            const label celli,
+            const label lastCelli
+        ) const;
+
+        //- Whether the sphere (x, r) lies inside cell celli: every face
+        //  plane at least r away (exact for convex cells with planar
+        //  faces; then all of the particle's points are in the cell)
+        bool sphereInCell
+        (
+            const point& x,
+            const scalar r,
+            const label celli
+        ) const;
 
 
 public:
