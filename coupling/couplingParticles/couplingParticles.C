@@ -94,7 +94,8 @@ Foam::bpm::couplingParticles::couplingParticles(const fvMesh& mesh)
     nHint_(0),
     nNeighbour_(0),
     nSearch_(0),
-    nOutside_(0)
+    nOutside_(0),
+    cellPointWeightsValid_(false)
 {}
 
 
@@ -121,6 +122,8 @@ void Foam::bpm::couplingParticles::update(const dem::Particles& particles)
         const auto iter = lastCell_.cfind(label(particles.id[i]));
         cell_[i] = locate(x_[i], iter.found() ? *iter : -1);
     }
+
+    cellPointWeightsValid_ = false;
 
     lastCell_.clear();
     lastCell_.resize(2*n);
@@ -156,6 +159,30 @@ void Foam::bpm::couplingParticles::writeForces
         particles.fluidForce[i] =
             cell_[i] >= 0 ? toDem(force[i]) : dem::Vec3{0, 0, 0};
     }
+}
+
+
+const Foam::PtrList<Foam::cellPointWeight>&
+Foam::bpm::couplingParticles::cellPointWeights() const
+{
+    if (!cellPointWeightsValid_)
+    {
+        cellPointWeights_.clear();
+        cellPointWeights_.setSize(x_.size());
+        forAll(cell_, i)
+        {
+            if (cell_[i] >= 0)
+            {
+                cellPointWeights_.set
+                (
+                    i,
+                    new cellPointWeight(mesh_, x_[i], cell_[i])
+                );
+            }
+        }
+        cellPointWeightsValid_ = true;
+    }
+    return cellPointWeights_;
 }
 
 

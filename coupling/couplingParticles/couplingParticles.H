@@ -47,6 +47,8 @@ SourceFiles
 #include "boundBox.H"
 #include "volFields.H"
 #include "interpolation.H"
+#include "cellPointWeight.H"
+#include "PtrList.H"
 
 #include "dem/World.hpp"
 
@@ -92,11 +94,20 @@ class couplingParticles
         //  neighbours, by the mesh search, and outside the mesh
         label nHint_, nNeighbour_, nSearch_, nOutside_;
 
+        //- The cellPoint weights (tet and barycentric coordinates) of
+        //  each particle inside, computed on first use after an update
+        //  and shared by every field interpolated until the next
+        mutable PtrList<cellPointWeight> cellPointWeights_;
+        mutable bool cellPointWeightsValid_;
+
 
     // Private Member Functions
 
         //- The cell holding point p, -1 outside; starting at hint
         label locate(const point& p, const label hint);
+
+        //- The cellPoint weights, computed if needed
+        const PtrList<cellPointWeight>& cellPointWeights() const;
 
 
 public:

@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "couplingParticles.H"
+#include "interpolationCellPoint.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
@@ -28,6 +29,21 @@ Foam::tmp<Foam::Field<Type>> Foam::bpm::couplingParticles::interpolate
             if (cell_[i] >= 0)
             {
                 values[i] = f[cell_[i]];
+            }
+        }
+        return tvalues;
+    }
+
+    if (scheme == "cellPoint")
+    {
+        // The tet search once per particle and exchange, for every field
+        const interpolationCellPoint<Type> interp(f);
+        const PtrList<cellPointWeight>& w = cellPointWeights();
+        forAll(cell_, i)
+        {
+            if (cell_[i] >= 0)
+            {
+                values[i] = interp.interpolate(w[i]);
             }
         }
         return tvalues;
