@@ -36,7 +36,7 @@ Description
     every face plane of its centre's cell is at least its radius lies
     wholly in that cell: its volume and momentum go there without locating
     the points (the common case when cells are several diameters wide;
-    packedBed: the void fraction step went from 106 to a few ms per
+    packedBed: the void fraction step went from 106 to about 18 ms per
     exchange).
 
     Reference: CFDEMcoupling's dividedVoidFraction (Goniva et al. 2012,
