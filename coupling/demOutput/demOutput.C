@@ -88,14 +88,22 @@ void Foam::bpm::demOutput::readPreviousBreaks(const dem::World& world)
     );
     IOobject eIo(pIo, "event");
 
-    if
-    (
+    const bool found =
         pIo.typeHeaderOk<IOField<scalar>>(true)
-     && eIo.typeHeaderOk<IOField<label>>(true)
-    )
+     && eIo.typeHeaderOk<IOField<label>>(true);
+
+    if (found)
     {
         const IOField<scalar> pressure(pIo);
         const IOField<label> event(eIo);
+
+        if (event.size() != pressure.size())
+        {
+            FatalIOErrorInFunction(eIo.objectPath())
+                << eIo.objectPath() << " has " << event.size()
+                << " entries, " << pIo.objectPath() << " "
+                << pressure.size() << exit(FatalIOError);
+        }
 
         forAll(event, j)
         {
@@ -110,10 +118,25 @@ void Foam::bpm::demOutput::readPreviousBreaks(const dem::World& world)
             breakPressure_[event[j]] = pressure[j];
         }
     }
+    else
+    {
+        label nInside = 0;
+        for (const label celli : breakCell_)
+        {
+            nInside += (celli >= 0);
+        }
+        if (nInside)
+        {
+            WarningInFunction
+                << "No " << pIo.objectPath() << ": the pressures of the "
+                << nInside << " earlier breaks in the mesh are lost (0 in"
+                << " lagrangian/brokenBonds from now on)" << endl;
+        }
+    }
 
     Info<< "DEM output: " << events.size() << " earlier breaks"
-        << (pIo.typeHeaderOk<IOField<scalar>>(true) ? " with" : " without")
-        << " their pressures (" << pIo.objectPath() << ")" << endl;
+        << (found ? " with" : " without") << " their pressures ("
+        << pIo.objectPath() << ")" << endl;
 }
 
 
