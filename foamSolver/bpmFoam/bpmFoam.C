@@ -62,6 +62,7 @@ Usage
 
 #include "fvCFD.H"
 #include "pimpleControl.H"
+#include "bpmReconstruct.H"
 #include "uniformDimensionedFields.H"
 
 #include "demProperties.H"
@@ -75,6 +76,7 @@ Usage
 #include "forceModel.H"
 #include "momentumExchange.H"
 #include "demOutput.H"
+#include "injectionTable.H"
 
 #include "dem/Packing.hpp"
 #include "dem/World.hpp"
@@ -174,6 +176,22 @@ int main(int argc, char *argv[])
             }
 
             #include "couple.H"
+
+            // The borehole pressure of this fluid solution: the record of
+            // the injection, and the pressure stored with the breaks its
+            // forces cause in the next DEM sub-cycle
+            {
+                const scalar pBorehole = injection.boreholePressure(p);
+                demWorld.setEventPressure(pBorehole);
+                injection.write
+                (
+                    pBorehole,
+                    label(demWorld.nBonds()),
+                    nDemTension + nDemShear,
+                    nDemTension,
+                    nDemShear
+                );
+            }
 
             runTime.write();
 

@@ -20,3 +20,7 @@ double couplingForceSeconds = 0;
 label nCouplings = 0;
 
 Info<< nl;
+
+// The injection record (couplingProperties' optional `injection`
+// sub-dictionary: the borehole patch): postProcessing/injection/breaks.dat
+bpm::injectionTable injection(couplingProperties, mesh);
