@@ -21,6 +21,8 @@ Description
         it averages the boundary faces and is not), cell gives the cell
         value exactly; an unknown scheme is a FatalIOError naming the
         keyword;
+      - divided against a brute-force location of every lattice point
+        (mesh search): the same n (1e-14) and the same shares per cell;
       - divided and centre: the drag coefficient and fluid force reach the
         fluid in shares that sum to 1 per coupled particle, so
         sum_c Ksl V = sum_i beta_i, sum_c Ksl Us V = sum_i beta_i v_i and
@@ -427,6 +429,111 @@ TEST_CASE("divided and centre: momentum exchange conserves", "[unit]")
     Info<< "    cells with drag: centre " << nCentre << ", divided "
         << nDivided << endl;
     CHECK(nDivided > nCentre);
+}
+
+
+TEST_CASE("divided: n and shares equal a brute-force point assignment", "[unit]")
+{
+    // The model's shortcuts (a sphere clear of its cell's face planes goes
+    // whole to the cell; points by face planes from the previous point's
+    // cell) against locating every lattice point with the mesh search
+    using namespace Foam;
+    fvMesh& mesh = *meshPtr;
+
+    dem::Particles P = makeParticles(80, 0.6e-3);
+    bpm::couplingParticles cp(mesh);
+    cp.update(P);
+
+    volScalarField n
+    (
+        IOobject("nBrute", mesh.time().timeName(), mesh),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0),
+        zeroGradientFvPatchScalarField::typeName
+    );
+
+    dictionary dict;
+    dict.add("voidFractionModel", word("divided"));
+    dictionary coeffs;
+    coeffs.add("minVoidFraction", 0.0);
+    dict.add("dividedCoeffs", coeffs);
+    autoPtr<bpm::voidFractionModel> vf(bpm::voidFractionModel::New(dict, mesh));
+    vf->setVoidFraction(cp, n);
+    const bpm::particleCellWeights& w = vf->weights();
+
+    // The lattice of the model: k = 4 points per diameter, cell centres of
+    // the lattice inside the unit sphere
+    const label k = 4;
+    DynamicList<vector> offsets;
+    for (label i = 0; i < k; ++i)
+    {
+        for (label j = 0; j < k; ++j)
+        {
+            for (label l = 0; l < k; ++l)
+            {
+                const vector c
+                (
+                    -1 + scalar(2*i + 1)/k,
+                    -1 + scalar(2*j + 1)/k,
+                    -1 + scalar(2*l + 1)/k
+                );
+                if (magSqr(c) <= 1)
+                {
+                    offsets.append(c);
+                }
+            }
+        }
+    }
+    REQUIRE(offsets.size() == 32);
+
+    scalarField solid(mesh.nCells(), Zero);
+    label nShared = 0;
+    forAll(cp.cell(), i)
+    {
+        const scalar r = 0.5*cp.d()[i];
+        Map<label> counts;
+        label nIn = 0;
+        for (const vector& c : offsets)
+        {
+            const label celli = mesh.findCell(cp.x()[i] + r*c);
+            if (celli >= 0)
+            {
+                solid[celli] += cp.V()[i]/offsets.size();
+                ++counts(celli);
+                ++nIn;
+            }
+        }
+
+        if (cp.cell()[i] < 0)
+        {
+            CHECK(w.begin(i) == w.end(i));
+            continue;
+        }
+        CHECK(w.end(i) - w.begin(i) == counts.size());
+        nShared += (counts.size() > 1);
+        for (label e = w.begin(i); e < w.end(i); ++e)
+        {
+            const auto iter = counts.cfind(w.cell(e));
+            REQUIRE(iter.found());
+            CHECK(std::abs(w.weight(e) - scalar(*iter)/nIn) <= 1e-15);
+        }
+    }
+
+    scalar worst = 0;
+    forAll(solid, celli)
+    {
+        worst = max
+        (
+            worst,
+            mag((1 - solid[celli]/mesh.V()[celli]) - n[celli])
+        );
+    }
+    Info<< "    divided vs brute force: " << nShared << " of "
+        << cp.nInside() << " particles shared between cells, max |n - n_brute| "
+        << worst << endl;
+    CHECK(nShared > 10);
+    // Round-off of the one-term whole-sphere shortcut against 32 terms
+    CHECK(worst <= 1e-14);
 }
 
 
