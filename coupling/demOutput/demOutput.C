@@ -60,15 +60,48 @@ Foam::label Foam::bpm::demOutput::findCell(const point& p) const
 }
 
 
+void Foam::bpm::demOutput::keepLowestProcessor(labelList& cells)
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+
+    // A centre on a processor face may be found on both sides: the
+    // lowest-numbered processor keeps it (as couplingParticles does)
+    labelList owner(cells.size(), labelMax);
+    forAll(cells, k)
+    {
+        if (cells[k] >= 0)
+        {
+            owner[k] = Pstream::myProcNo();
+        }
+    }
+    Pstream::listCombineGather(owner, minEqOp<label>());
+    Pstream::listCombineScatter(owner);
+
+    forAll(cells, k)
+    {
+        if (owner[k] != Pstream::myProcNo())
+        {
+            cells[k] = -1;
+        }
+    }
+}
+
+
 void Foam::bpm::demOutput::readPreviousBreaks(const dem::World& world)
 {
     const auto& events = world.breaks();
 
-    for (const dem::BreakEvent& ev : events)
+    labelList cells(label(events.size()), -1);
+    forAll(cells, k)
     {
-        breakCell_.append(findCell(toFoam(ev.centre)));
-        breakPressure_.append(0);
+        cells[k] = findCell(toFoam(events[k].centre));
     }
+    keepLowestProcessor(cells);
+    breakCell_.append(cells);
+    breakPressure_.setSize(cells.size(), Zero);
 
     if (events.empty())
     {
@@ -299,31 +332,27 @@ void Foam::bpm::demOutput::collectBreaks(const dem::World& world)
 
     const volScalarField* pPtr = mesh_.findObject<volScalarField>(pName_);
 
-    // The value of the processor whose cell holds the centre (a centre
-    // on a processor face counts on both: the mean)
-    scalarField pNew(nNew, Zero);
-    labelList found(nNew, Zero);
-
+    // The value of the processor whose cell holds the centre
+    labelList cells(nNew, -1);
     for (label k = 0; k < nNew; ++k)
     {
-        const label celli = findCell(toFoam(events[n0 + k].centre));
-        breakCell_.append(celli);
-        if (celli >= 0)
+        cells[k] = findCell(toFoam(events[n0 + k].centre));
+    }
+    keepLowestProcessor(cells);
+    breakCell_.append(cells);
+
+    scalarField pNew(nNew, Zero);
+    for (label k = 0; k < nNew; ++k)
+    {
+        if (cells[k] >= 0 && pPtr)
         {
-            found[k] = 1;
-            pNew[k] = pPtr ? (*pPtr)[celli] : 0;
+            pNew[k] = (*pPtr)[cells[k]];
         }
     }
-
     Pstream::listCombineGather(pNew, plusEqOp<scalar>());
     Pstream::listCombineScatter(pNew);
-    Pstream::listCombineGather(found, plusEqOp<label>());
-    Pstream::listCombineScatter(found);
 
-    for (label k = 0; k < nNew; ++k)
-    {
-        breakPressure_.append(found[k] ? pNew[k]/found[k] : 0);
-    }
+    breakPressure_.append(pNew);
 
     if (writeToFile())
     {

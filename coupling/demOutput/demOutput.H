@@ -25,7 +25,8 @@ Description
     \endverbatim
     Particles outside the mesh are not written (a lagrangian particle needs
     a cell). In parallel each processor writes the particles located in its
-    own cells.
+    own cells (a particle or bond centre on a processor face: the
+    lowest-numbered processor holding it).
 
     <time>/lagrangian/brokenBonds: the centres of every bond broken so far
     whose centre lies in the mesh, with
@@ -109,6 +110,10 @@ class demOutput
 
         //- The cell of point p, -1 outside this processor's mesh
         label findCell(const point& p) const;
+
+        //- In parallel: -1 for the centres another, lower-numbered
+        //  processor also holds (each break belongs to one processor)
+        static void keepLowestProcessor(labelList& cells);
 
         //- Read the pressures of the breaks recorded before a restart
         void readPreviousBreaks(const dem::World& world);
