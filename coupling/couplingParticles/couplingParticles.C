@@ -10,6 +10,43 @@ License
 #include "demConversions.H"
 #include "mathematicalConstants.H"
 
+// * * * * * * * * * * * * * Static Member Functions * * * * * * * * * * * //
+
+const Foam::wordList& Foam::bpm::couplingParticles::interpolationSchemes()
+{
+    static const wordList names({"cell", "cellPoint"});
+    return names;
+}
+
+
+Foam::word Foam::bpm::couplingParticles::interpolationScheme
+(
+    const dictionary& couplingDict
+)
+{
+    const entry* eptr =
+        couplingDict.findEntry("interpolation", keyType::LITERAL);
+
+    if (!eptr)
+    {
+        return "cell";
+    }
+
+    const word scheme(eptr->isStream() ? eptr->get<word>() : word::null);
+
+    if (!interpolationSchemes().found(scheme))
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "Entry 'interpolation' in " << couplingDict.name()
+            << " is '" << scheme << "'; expected one of "
+            << flatOutput(interpolationSchemes()) << nl
+            << exit(FatalIOError);
+    }
+
+    return scheme;
+}
+
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::label Foam::bpm::couplingParticles::locate
@@ -57,7 +94,8 @@ Foam::bpm::couplingParticles::couplingParticles(const fvMesh& mesh)
     nHint_(0),
     nNeighbour_(0),
     nSearch_(0),
-    nOutside_(0)
+    nOutside_(0),
+    cellPointWeightsValid_(false)
 {}
 
 
@@ -85,6 +123,7 @@ void Foam::bpm::couplingParticles::update(const dem::Particles& particles)
         cell_[i] = locate(x_[i], iter.found() ? *iter : -1);
     }
 
+    cellPointWeightsValid_ = false;
     // In parallel a particle on a processor face may be found by two
     // processors: the lowest-numbered one couples it
     if (Pstream::parRun())
@@ -166,6 +205,30 @@ void Foam::bpm::couplingParticles::writeForces
     {
         particles.fluidForce[i] = toDem(total[i]);
     }
+}
+
+
+const Foam::PtrList<Foam::cellPointWeight>&
+Foam::bpm::couplingParticles::cellPointWeights() const
+{
+    if (!cellPointWeightsValid_)
+    {
+        cellPointWeights_.clear();
+        cellPointWeights_.setSize(x_.size());
+        forAll(cell_, i)
+        {
+            if (cell_[i] >= 0)
+            {
+                cellPointWeights_.set
+                (
+                    i,
+                    new cellPointWeight(mesh_, x_[i], cell_[i])
+                );
+            }
+        }
+        cellPointWeightsValid_ = true;
+    }
+    return cellPointWeights_;
 }
 
 

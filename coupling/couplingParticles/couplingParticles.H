@@ -21,6 +21,16 @@ Description
     Libdem may re-sort its particles (Morton order); the previous cells are
     kept by persistent particle id, so the re-sort costs nothing here.
 
+    Fluid fields at the particles (interpolate) come from OpenFOAM's
+    interpolation classes, selected by the keyword interpolation of
+    constant/couplingProperties:
+    \verbatim
+    interpolation   cell;       // default: the value of the centre's cell
+    interpolation   cellPoint;  // linear in the tets of the cell (cell
+                                // and point values): exact for a linear
+                                // field
+    \endverbatim
+
 SourceFiles
     couplingParticles.C
 
@@ -35,6 +45,10 @@ SourceFiles
 #include "labelList.H"
 #include "Map.H"
 #include "boundBox.H"
+#include "volFields.H"
+#include "interpolation.H"
+#include "cellPointWeight.H"
+#include "PtrList.H"
 
 #include "dem/World.hpp"
 
@@ -80,14 +94,34 @@ class couplingParticles
         //  neighbours, by the mesh search, and outside the mesh
         label nHint_, nNeighbour_, nSearch_, nOutside_;
 
+        //- The cellPoint weights (tet and barycentric coordinates) of
+        //  each particle inside, computed on first use after an update
+        //  and shared by every field interpolated until the next
+        mutable PtrList<cellPointWeight> cellPointWeights_;
+        mutable bool cellPointWeightsValid_;
+
 
     // Private Member Functions
 
         //- The cell holding point p, -1 outside; starting at hint
         label locate(const point& p, const label hint);
 
+        //- The cellPoint weights, computed if needed
+        const PtrList<cellPointWeight>& cellPointWeights() const;
+
 
 public:
+
+    // Static Member Functions
+
+        //- The interpolation schemes offered (OpenFOAM's names)
+        static const wordList& interpolationSchemes();
+
+        //- The keyword interpolation of couplingDict (default cell);
+        //  FatalIOError naming the file, the keyword and the valid names
+        //  for any other value
+        static word interpolationScheme(const dictionary& couplingDict);
+
 
     // Constructors
 
@@ -129,8 +163,27 @@ public:
             //- Volume of the particles inside the mesh [m^3]
             scalar volumeInside() const;
 
+            //- Location counts (cumulative): found in the previous cell,
+            //  in one of its neighbours, by the mesh search, outside
+            label nHint() const { return nHint_; }
+            label nNeighbour() const { return nNeighbour_; }
+            label nSearch() const { return nSearch_; }
+            label nOutside() const { return nOutside_; }
+
             //- Report the location statistics
             void report(Ostream& os) const;
+
+
+        // Fluid fields at the particles
+
+            //- Field f at each particle centre with the interpolation
+            //  scheme (cell or cellPoint); Zero for particles outside
+            template<class Type>
+            tmp<Field<Type>> interpolate
+            (
+                const GeometricField<Type, fvPatchField, volMesh>& f,
+                const word& scheme
+            ) const;
 };
 
 
@@ -138,6 +191,12 @@ public:
 
 } // End namespace bpm
 } // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#ifdef NoRepository
+    #include "couplingParticlesTemplates.C"
+#endif
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -75,6 +75,7 @@ Usage
 #include "voidFractionModel.H"
 #include "forceModel.H"
 #include "momentumExchange.H"
+#include "demOutput.H"
 #include "injectionTable.H"
 
 #include "dem/Packing.hpp"
@@ -107,6 +108,7 @@ int main(int argc, char *argv[])
     {
 
     #include "createDem.H"
+    #include "createDemOutput.H"
 
     if (!couplingProperties.fluid())
     {
@@ -195,7 +197,16 @@ int main(int argc, char *argv[])
 
             #include "demWrite.H"
 
-            Info<< "Coupling: " << couplingSeconds << " s in total" << nl;
+            Info<< "Coupling: " << couplingSeconds << " s in total ("
+                << nCouplings << " exchanges: location "
+                << couplingLocationSeconds << " s, void fraction "
+                << couplingVoidFractionSeconds << " s, forces "
+                << couplingForceSeconds << " s); DEM " << demSeconds
+                << " s; wall " << std::chrono::duration<double>
+                   (
+                       std::chrono::steady_clock::now() - loopClockStart
+                   ).count()
+                << " s" << nl;
             runTime.printExecutionTime(Info);
         }
 

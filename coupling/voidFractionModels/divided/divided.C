@@ -29,23 +29,59 @@ namespace voidFractionModels
 Foam::label Foam::bpm::voidFractionModels::divided::locate
 (
     const point& p,
-    const label celli
+    const label celli,
+    const label lastCelli
 ) const
 {
-    if (mesh_.pointInCell(p, celli))
+    // Face planes: the cells of the centre's neighbourhood are tried in
+    // turn, so a point gets the first that holds it (exactly one for
+    // convex cells); the tet test of the mesh search only as the fallback
+    constexpr auto mode = polyMesh::FACE_PLANES;
+
+    if (lastCelli >= 0 && mesh_.pointInCell(p, lastCelli, mode))
+    {
+        return lastCelli;
+    }
+
+    if (celli != lastCelli && mesh_.pointInCell(p, celli, mode))
     {
         return celli;
     }
 
     for (const label nbr : mesh_.cellCells()[celli])
     {
-        if (mesh_.pointInCell(p, nbr))
+        if (nbr != lastCelli && mesh_.pointInCell(p, nbr, mode))
         {
             return nbr;
         }
     }
 
     return mesh_.bounds().contains(p) ? mesh_.findCell(p) : -1;
+}
+
+
+bool Foam::bpm::voidFractionModels::divided::sphereInCell
+(
+    const point& x,
+    const scalar r,
+    const label celli
+) const
+{
+    const vectorField& Sf = mesh_.faceAreas();
+    const vectorField& Cf = mesh_.faceCentres();
+    const labelList& own = mesh_.faceOwner();
+
+    for (const label facei : mesh_.cells()[celli])
+    {
+        // Distance from x to the face's plane, positive inside the cell
+        const scalar dist =
+            ((Cf[facei] - x) & Sf[facei])/mag(Sf[facei]);
+        if ((own[facei] == celli ? dist : -dist) < r)
+        {
+            return false;
+        }
+    }
+    return true;
 }
 
 
@@ -95,13 +131,6 @@ Foam::bpm::voidFractionModels::divided::divided
 
     Info<< "    divided: " << offsets_.size() << " points per particle"
         << endl;
-
-    WarningInFunction
-        << "voidFractionModel divided: n is divided among the cells a"
-        << " particle overlaps, but the drag source (Ksl, Us) and the force"
-        << " field Fp are still assigned to the cell of the particle's"
-        << " centre; the exchange is equal and opposite in total only."
-        << " Use centre for validated runs." << endl;
 }
 
 
@@ -111,7 +140,7 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
 (
     const couplingParticles& particles,
     volScalarField& n
-) const
+)
 {
     scalarField solid(mesh_.nCells(), Zero);
 
@@ -123,6 +152,12 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
 
     const boundBox& bounds = mesh_.bounds();
 
+    weights_.clear();
+
+    // Cells of one particle's points and their counts (at most M)
+    DynamicList<label> pointCells(offsets_.size());
+    DynamicList<label> pointCounts(offsets_.size());
+
     forAll(cell, i)
     {
         const scalar r = 0.5*d[i];
@@ -131,22 +166,69 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
         // part of it inside the mesh counts (no bias at a cut boundary)
         if (cell[i] < 0 && !bounds.overlaps(x[i], r*r))
         {
+            weights_.endParticle();
             continue;
         }
+
+        // The whole sphere in its centre's cell (the common case with
+        // cells several diameters wide): every point is there
+        if (cell[i] >= 0 && sphereInCell(x[i], r, cell[i]))
+        {
+            solid[cell[i]] += V[i];
+            weights_.append(cell[i], 1);
+            weights_.endParticle();
+            continue;
+        }
+
+        pointCells.clear();
+        pointCounts.clear();
+        label nIn = 0;
+        label lastCelli = -1;
 
         for (const vector& c : offsets_)
         {
             const point p(x[i] + r*c);
             const label celli =
                 cell[i] >= 0
-              ? locate(p, cell[i])
+              ? locate(p, cell[i], lastCelli)
               : (bounds.contains(p) ? mesh_.findCell(p) : -1);
+            lastCelli = celli;
 
             if (celli >= 0)
             {
                 solid[celli] += share*V[i];
+
+                ++nIn;
+                const label k = pointCells.find(celli);
+                if (k < 0)
+                {
+                    pointCells.append(celli);
+                    pointCounts.append(1);
+                }
+                else
+                {
+                    ++pointCounts[k];
+                }
             }
         }
+
+        // The momentum of a coupled particle goes to the cells of its
+        // points inside the mesh, in the shares of its volume there
+        // (normalised: all of the particle's force reaches the fluid)
+        if (cell[i] >= 0)
+        {
+            if (nIn == 0)
+            {
+                // Every point outside: possible only for a particle
+                // smaller than the lattice spacing at a boundary
+                weights_.append(cell[i], 1);
+            }
+            forAll(pointCells, k)
+            {
+                weights_.append(pointCells[k], scalar(pointCounts[k])/nIn);
+            }
+        }
+        weights_.endParticle();
     }
 
     setFromSolidVolume(solid, minVoidFraction_, n);
