@@ -127,20 +127,8 @@ int main(int argc, char *argv[])
 
     bpm::demProperties demProperties(runTime);
 
-    const dictionary& sampleDict = demProperties.subDict("sample");
-
-    dem::GenesisParameters params;
-    params.packing = demProperties.packing();
-    params.contact = demProperties.contact();
-    params.bond = demProperties.bond();
-    params.integration = demProperties.integration();
-    params.wallFriction = demProperties.wallFriction();
-    params.particleKn = demProperties.particleStiffness().normal;
-    params.particleKs = demProperties.particleStiffness().shear;
-    params.seed = std::uint64_t(demProperties.seed());
-    params.install = bpm::readInstallParameters(sampleDict);
-    params.floaters = bpm::readFloaterParameters(sampleDict);
-    params.borehole = bpm::readBoreholeParameters(sampleDict, params.packing);
+    const dem::GenesisParameters params =
+        bpm::readGenesisParameters(demProperties);
 
     demProperties.report(Info);
 

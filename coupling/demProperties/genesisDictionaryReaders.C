@@ -210,4 +210,27 @@ dem::BoreholeParameters Foam::bpm::readBoreholeParameters
 }
 
 
+dem::GenesisParameters Foam::bpm::readGenesisParameters
+(
+    const demProperties& props
+)
+{
+    const dictionary& sampleDict = props.subDict("sample");
+
+    dem::GenesisParameters params;
+    params.packing = props.packing();
+    params.contact = props.contact();
+    params.bond = props.bond();
+    params.integration = props.integration();
+    params.wallFriction = props.wallFriction();
+    params.particleKn = props.particleStiffness().normal;
+    params.particleKs = props.particleStiffness().shear;
+    params.seed = std::uint64_t(props.seed());
+    params.install = readInstallParameters(sampleDict);
+    params.floaters = readFloaterParameters(sampleDict);
+    params.borehole = readBoreholeParameters(sampleDict, params.packing);
+    return params;
+}
+
+
 // ************************************************************************* //

@@ -79,6 +79,8 @@ SourceFiles
 #include "bpmFoamCompat.H"
 #include "dictionary.H"
 
+#include "demProperties.H"
+
 #include "dem/Genesis.hpp"
 #include "dem/Packing.hpp"
 
@@ -105,6 +107,11 @@ dem::BoreholeParameters readBoreholeParameters
     const dictionary& sampleDict,
     const dem::PackingParameters& packing
 );
+
+//- Everything dem::generateSample needs, from a case's demProperties (the
+//  sample, contact, bond and integration entries): what bpmGenerateSample
+//  generates and bpmCalibrate regenerates at each iteration
+dem::GenesisParameters readGenesisParameters(const demProperties& props);
 
 } // End namespace bpm
 } // End namespace Foam
