@@ -205,7 +205,6 @@ void writeCalibrated
 )
 {
     OFstream os(file);
-    os.precision(17);
     const dem::GenesisParameters& p = r.params;
 
     os  << "// calibratedProperties: written by bpmCalibrate (case "
@@ -218,8 +217,11 @@ void writeCalibrated
         << " merges the sub-dictionaries):" << nl
         << "//     #include \"calibratedProperties\"" << nl
         << "// With the same sample entries and seed, bpmGenerateSample and"
-        << " bpmLabTest reproduce these values." << nl << nl
-        << "sample" << nl << "{" << nl
+        << " bpmLabTest reproduce these values." << nl << nl;
+
+    // Every digit, so that the case reads back the same doubles
+    os.precision(17);
+    os  << "sample" << nl << "{" << nl
         << "    density             " << p.packing.density << ";" << nl
         << "}" << nl << nl
         << "contact" << nl << "{" << nl
@@ -348,6 +350,7 @@ int main(int argc, char *argv[])
     settings.qMin = calib.ratioMin;
     settings.qMax = calib.ratioMax;
     settings.fixedRatio = calib.knob == bpm::ratioKnob::none;
+    settings.nuHold = 0.5*calib.poissonRatio.tolerance;
 
     const fileName outDir(runTime.globalPath()/"postProcessing"/"calibration");
 

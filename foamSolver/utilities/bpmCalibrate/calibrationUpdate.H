@@ -33,8 +33,15 @@ Description
     a, b, c, d are secants through the last iteration and the latest
     earlier one whose knob differs (|d ln x| > 1e-3), clamped to a range
     of the right sign; before there are two such iterations, a default.
-    Each step of ln r and ln q is capped (maxLogStep) and r, q are kept in
-    their bounds.
+    Each step of ln r and ln q is capped (maxLogStepR, maxLogStepQ) and
+    r, q are kept in their bounds.
+
+    nu is the noisiest of the four (a slope of lateral strains over the
+    10-50 % rows: +-0.01 between samples whose kn/ks differ by 10 %, on
+    ~1000 particles), as large as the effect of a 10 % step of r. So r is
+    held while nu is within nuHold of its target (half its tolerance), and
+    a is bounded below by 0.05 (the tutorials' samples: 0.04-0.1): a
+    noise-flat secant must not throw r to its bound.
 
     Targets (_t) are E, nu, UCS and T (R_t = UCS_t/T_t). When the ratio knob
     is at a bound and R still misses R_t, q stays there and s keeps
@@ -83,11 +90,13 @@ struct properties
 //- Slope bounds and defaults of the four secants, step caps and knob bounds
 struct updateSettings
 {
-    double aDefault = 0.1, aMin = 0.01, aMax = 1.0;     // d nu/d ln r
+    double aDefault = 0.1, aMin = 0.05, aMax = 0.5;     // d nu/d ln r
     double bDefault = 0.3, bMin = 0.02, bMax = 3.0;     // d ln R/d ln q
-    double cDefault = -0.3, cMin = -1.5, cMax = 0.5;    // d ln(E/sE)/d ln r
-    double dDefault = 0.3, dMin = -1.0, dMax = 3.0;     // d ln(UCS/s)/d ln q
-    double maxLogStep = std::log(3.0);  //!< cap of |d ln r|, |d ln q|
+    double cDefault = -0.3, cMin = -1.0, cMax = 0.0;    // d ln(E/sE)/d ln r
+    double dDefault = 0.3, dMin = -0.5, dMax = 1.0;     // d ln(UCS/s)/d ln q
+    double maxLogStepR = std::log(1.5); //!< cap of |d ln r|
+    double maxLogStepQ = std::log(3.0); //!< cap of |d ln q|
+    double nuHold = 0.015;              //!< r held while |nu - nu_t| <= this
     double rMin = 1.0, rMax = 10.0;
     double qMin = 0.1, qMax = 10.0;
 
@@ -172,11 +181,14 @@ inline knobs update
     knobs next = last;
 
     // nu <- r, then E <- sE at the new r
-    const double dlnr = clamp
-    (
-        (target.nu - now.nu)/used.a, -set.maxLogStep, set.maxLogStep
-    );
-    next.r = clamp(last.r*std::exp(dlnr), set.rMin, set.rMax);
+    if (std::abs(target.nu - now.nu) > set.nuHold)
+    {
+        const double dlnr = clamp
+        (
+            (target.nu - now.nu)/used.a, -set.maxLogStepR, set.maxLogStepR
+        );
+        next.r = clamp(last.r*std::exp(dlnr), set.rMin, set.rMax);
+    }
     next.sE =
         last.sE*(target.E/now.E)
        *std::exp(-used.c*(std::log(next.r) - std::log(last.r)));
@@ -187,7 +199,7 @@ inline knobs update
         const double lnRTarget = std::log(target.UCS/target.T);
         const double dlnq = clamp
         (
-            (lnRTarget - lnR.back())/used.b, -set.maxLogStep, set.maxLogStep
+            (lnRTarget - lnR.back())/used.b, -set.maxLogStepQ, set.maxLogStepQ
         );
         next.q = clamp(last.q*std::exp(dlnq), set.qMin, set.qMax);
     }
