@@ -70,6 +70,16 @@ dem::InstallParameters Foam::bpm::readInstallParameters
         sampleDict, "installFriction", p.friction, nonNegative,
         "a coefficient >= 0"
     );
+    p.modulus = getCheckedOrDefault
+    (
+        sampleDict, "installModulus", p.modulus, nonNegative,
+        "a contact modulus >= 0 [Pa] (0: the contact modulus)"
+    );
+    p.stiffnessRatio = getCheckedOrDefault
+    (
+        sampleDict, "installStiffnessRatio", p.stiffnessRatio, nonNegative,
+        "a kn/ks ratio >= 0 (0: the contact stiffnessRatio)"
+    );
     p.tolerance = getCheckedOrDefault
     (
         sampleDict, "installTolerance", p.tolerance,

@@ -24,6 +24,9 @@ Usage
 
         installStress    1e5;   // servo all six walls to it, unbonded [Pa]
         installFriction  0;     // particle friction while installing [-]
+        installModulus   0;     // contact modulus while installing [Pa];
+                                //   0: the contact modulus
+        installStiffnessRatio 0; // kn/ks while installing; 0: the contact's
         installTolerance 0.01;  // relative wall-stress error to stop at [-]
         installForceRatio 0.05; // unbalanced/contact force to stop at [-]
         installMaxSpeed  0.5;   // servo speed cap [m/s]
@@ -50,6 +53,8 @@ Usage
         Property          | Description                    | Required | Default
         installStress     | isotropic stress [Pa], >= 0; 0: walls fixed | no | 0
         installFriction   | friction while installing [-], >= 0 | no | 0
+        installModulus    | Ec while installing [Pa], >= 0; 0: contact/modulus | no | 0
+        installStiffnessRatio | kn/ks while installing, >= 0; 0: contact/stiffnessRatio | no | 0
         installTolerance  | wall-stress tolerance [-], in (0, 1) | no | 0.01
         installForceRatio | unbalanced/contact force [-], > 0  | no | 0.05
         installMaxSpeed   | servo speed cap [m/s], > 0         | no | 0.5

@@ -367,6 +367,14 @@ World generateSample
     const auto t1 = Clock::now();
     ContactParameters installContact = params.contact;
     installContact.friction = params.install.friction;
+    if (params.install.modulus > 0)
+    {
+        installContact.modulus = params.install.modulus;
+    }
+    if (params.install.stiffnessRatio > 0)
+    {
+        installContact.stiffnessRatio = params.install.stiffnessRatio;
+    }
     IntegrationParameters installIntegration = params.integration;
     installIntegration.damping = 0.7;
     installIntegration.gravity = Vec3{0, 0, 0};

@@ -78,6 +78,14 @@ struct InstallParameters
 {
     double stress = 0.0;        //!< compressive stress [Pa]; 0: walls fixed
     double friction = 0.0;      //!< particle friction while installing [-]
+    //- Contact modulus and kn/ks while installing (modulus mode) [Pa], [-];
+    //  0: the case's. A fixed installation stiffness makes the installed
+    //  geometry independent of the case's Ec and kn/ks (bpmCalibrate: the
+    //  same packing and installation at every iteration); the bonded
+    //  sample's contacts then carry the installed overlaps at the case's
+    //  stiffness, i.e. a locked-in stress of stress x Ec/modulus
+    double modulus = 0.0;
+    double stiffnessRatio = 0.0;
     double tolerance = 0.01;    //!< done when every wall is within this
                                 //   relative error of the stress ...
     double forceRatio = 0.05;   //!< ... and mean unbalanced force / mean
