@@ -223,6 +223,9 @@ void writeCalibrated
     os.precision(17);
     os  << "sample" << nl << "{" << nl
         << "    density             " << p.packing.density << ";" << nl
+        << "    installModulus      " << p.install.modulus << ";" << nl
+        << "    installStiffnessRatio " << p.install.stiffnessRatio << ";"
+        << nl
         << "}" << nl << nl
         << "contact" << nl << "{" << nl
         << "    modulus             " << p.contact.modulus << ";" << nl
@@ -286,8 +289,7 @@ int main(int argc, char *argv[])
             << exit(FatalIOError);
     }
 
-    const dem::GenesisParameters base =
-        bpm::readGenesisParameters(demProperties);
+    dem::GenesisParameters base = bpm::readGenesisParameters(demProperties);
 
     startValues s0;
     s0.Ec = calib.start("contactModulus", base.contact.modulus);
@@ -313,6 +315,20 @@ int main(int argc, char *argv[])
         );
     }
 
+    // One packing and installation for every iteration: installed with the
+    // start's contact stiffness unless demProperties fixes another, so
+    // that only the bonded sample's parameters change between iterations
+    // (otherwise each Ec gives a different installation and the strengths
+    // scatter by ~10 % from iteration to iteration on 1000 particles)
+    if (!(base.install.modulus > 0))
+    {
+        base.install.modulus = s0.Ec;
+    }
+    if (!(base.install.stiffnessRatio > 0))
+    {
+        base.install.stiffnessRatio = s0.rc;
+    }
+
     const word knobName(bpm::ratioKnobNames[calib.knob]);
     const word tensileName(bpm::labTestTypeNames[calib.tensileTest]);
 
@@ -332,6 +348,9 @@ int main(int argc, char *argv[])
     Info<< nl << "    knobs: Ec, Eb x sE; kn/ks (contact, bond); strengths x s;"
         << " ratio knob " << knobName << " in [" << calib.ratioMin << ", "
         << calib.ratioMax << "]" << nl
+        << "    installation (every iteration): contact modulus "
+        << base.install.modulus << " Pa, kn/ks "
+        << base.install.stiffnessRatio << nl
         << "    start: Ec " << s0.Ec << " Pa, Eb " << s0.Eb << " Pa, kn/ks "
         << s0.rc << " (bond " << s0.rb << "), sigma_c " << s0.sigma
         << " Pa, " << knobName << ' ' << s0.q << ", particle density "
@@ -392,8 +411,24 @@ int main(int argc, char *argv[])
         try
         {
             dem::GenesisReport report;
-            const dem::World sample =
-                dem::generateSample(rec.params, report);
+            dem::World sample = dem::generateSample(rec.params, report);
+
+            // The installation does not depend on the masses (genesis runs
+            // it density-scaled at a fixed stiffness), so the porosity of
+            // the first sample is every iteration's: the particle density
+            // that gives the bulk density target is set once, here
+            const scalar rhoFit =
+                calib.density.active
+              ? calib.density.value/(1 - report.porosity) : density;
+            if (iter == 1 && rhoFit != density)
+            {
+                Info<< "    particle density " << density << " -> " << rhoFit
+                    << " kg/m3: bulk density target at porosity "
+                    << report.porosity << nl;
+                density = rhoFit;
+                rec.params.packing.density = density;
+                sample = dem::generateSample(rec.params, report);
+            }
             rec.porosity = report.porosity;
             rec.nParticles = label(report.nParticles);
             rec.nBonds = label(report.nBonds);
@@ -543,10 +578,6 @@ int main(int argc, char *argv[])
             << ", d ln(UCS/s)/d ln q " << used.d << nl << endl;
 
         k = next;
-        if (calib.density.active)
-        {
-            density = calib.density.value/(1 - rec.porosity);
-        }
     }
 
     // ---- output ------------------------------------------------------------
