@@ -20,6 +20,14 @@ Foam::bpm::contactStiffnessNames
 });
 
 
+const Foam::bpmCompat::enumNames<dem::BondParameters::Distribution>
+Foam::bpm::bondStrengthDistributionNames
+({
+    { dem::BondParameters::Distribution::normal, "normal" },
+    { dem::BondParameters::Distribution::weibull, "weibull" },
+});
+
+
 const Foam::bpmCompat::enumNames<dem::Wall::Motion>
 Foam::bpm::wallMotionNames
 ({
@@ -172,6 +180,64 @@ dem::BondParameters Foam::bpm::readBondParameters(const dictionary& dict)
     (
         dict, "gapTolerance", 0.0, nonNegative, "a gap >= 0 [m]"
     );
+
+    p.strengthDistribution = bpmCompat::getEnumOrDefault
+    (
+        bondStrengthDistributionNames,
+        "strengthDistribution",
+        dict,
+        dem::BondParameters::Distribution::normal
+    );
+
+    p.momentFactor = getCheckedOrDefault
+    (
+        dict,
+        "momentFactor",
+        1.0,
+        [](const scalar b) { return b >= 0 && b <= 1; },
+        "a moment contribution factor beta in [0, 1]"
+    );
+
+    p.strengthGroups = label
+    (
+        getCheckedOrDefault
+        (
+            dict,
+            "strengthGroups",
+            1.0,
+            [](const scalar n) { return n >= 1 && n <= 1000 && n == std::floor(n); },
+            "an integer number of groups in [1, 1000]"
+        )
+    );
+
+    p.groupReduction = getCheckedOrDefault
+    (
+        dict,
+        "groupReduction",
+        0.0,
+        [](const scalar r) { return r >= 0 && r < 1; },
+        "a reduction in [0, 1)"
+    );
+
+    // The Weibull shape must exist for the CoV asked for
+    if (p.strengthDistribution == dem::BondParameters::Distribution::weibull)
+    {
+        const auto checkCoV = [&](const char* keyword, scalar sd, scalar mean)
+        {
+            const scalar cov = sd/mean;
+            if (sd > 0 && !(cov >= 1e-5 && cov <= 10))
+            {
+                invalidEntry
+                (
+                    dict, keyword, sd,
+                    "a deviation whose CoV (std/mean) is 0 or in [1e-5, 10]"
+                    " for a Weibull distribution"
+                );
+            }
+        };
+        checkCoV("tensileStrengthStd", p.tensileStrengthStd, p.tensileStrength);
+        checkCoV("cohesionStd", p.cohesionStd, p.cohesion);
+    }
 
     return p;
 }

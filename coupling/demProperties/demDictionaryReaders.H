@@ -58,6 +58,10 @@ Usage
         cohesionStd         0;      // [Pa]
         frictionAngle       0;      // phi [deg]: tau_c = c + sigma tan(phi)
         gapTolerance        0;      // bond pairs with gap <= this [m]
+        strengthDistribution normal; // normal | weibull (same mean, std)
+        momentFactor        1;      // beta: sigma = -Fn/A + beta|Ms|Rb/I
+        strengthGroups      1;      // size classes of the group reduction
+        groupReduction      0;      // group g: strengths x (1 - r g/(N-1))
     }
     \endverbatim
 
@@ -72,7 +76,12 @@ Usage
         cohesionStd        | c std [Pa], >= 0            | no  | 0
         frictionAngle      | phi [deg], in [0, 90)       | no  | 0
         gapTolerance       | bonding gap [m], >= 0       | no  | 0
+        strengthDistribution | normal or weibull         | no  | normal
+        momentFactor       | beta [-], in [0, 1]         | no  | 1
+        strengthGroups     | N [-], integer >= 1         | no  | 1
+        groupReduction     | r [-], in [0, 1)            | no  | 0
     \endtable
+    (doc/models/bondStrength.md)
 
     Sub-dictionary \c integration (leapfrog, local non-viscous damping):
     \table
@@ -163,6 +172,10 @@ struct particleStiffnessParameters
 //- Names of dem::ContactParameters::Stiffness: modulus, series
 extern const bpmCompat::enumNames<dem::ContactParameters::Stiffness>
     contactStiffnessNames;
+
+//- Names of dem::BondParameters::Distribution: normal, weibull
+extern const bpmCompat::enumNames<dem::BondParameters::Distribution>
+    bondStrengthDistributionNames;
 
 //- Names of dem::Wall::Motion: fixed, velocity, servo
 extern const bpmCompat::enumNames<dem::Wall::Motion> wallMotionNames;

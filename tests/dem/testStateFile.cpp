@@ -23,7 +23,7 @@ std::string tmpName(const char* tag)
 
 //- A bonded box under a moving platen and servo side walls, weak enough
 //  that bonds break, with frequent re-sorting (every state path exercised)
-World loadedBox()
+World loadedBox(void (*adjust)(BondParameters&) = nullptr)
 {
     PackingParameters pp;
     pp.nParticles = 600;
@@ -45,6 +45,10 @@ World loadedBox()
     bp.cohesion = 4e5;
     bp.cohesionStd = 1e5;
     bp.gapTolerance = 0.05e-3;
+    if (adjust)
+    {
+        adjust(bp);
+    }
     IntegrationParameters ip;
     ip.sortInterval = 2;
     World world(cp, bp, ip, 3);
@@ -123,6 +127,47 @@ TEST_CASE("state file: N steps, write, read, M steps equals N + M",
     CHECK(c.breaks().back().idB == a.breaks().back().idB);
     std::remove(file.c_str());
 }
+
+TEST_CASE("state file: the strength mechanisms' parameters survive a restart "
+          "bit for bit", "[unit][state]")
+{
+    // Weibull strengths, beta 0.3 and 3 strength groups: a world read into
+    // default parameters (beta 1, normal, 1 group) must carry on exactly
+    const auto adjust = [](BondParameters& bp)
+    {
+        bp.strengthDistribution = BondParameters::Distribution::weibull;
+        bp.momentFactor = 0.3;
+        bp.strengthGroups = 3;
+        bp.groupReduction = 0.5;
+    };
+    const std::uint64_t N = 1000, M = 1000;
+    World a = loadedBox(adjust);
+    a.run(N + M);
+    World b = loadedBox(adjust);
+    b.run(N);
+    const std::string file = tmpName("strength");
+    io::writeState(b, file);
+    World c(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+    io::readState(c, file);
+    CHECK(c.bondParameters().momentFactor == 0.3);
+    CHECK(c.bondParameters().strengthGroups == 3);
+    CHECK(c.bondParameters().groupReduction == 0.5);
+    CHECK(c.bondParameters().strengthDistribution
+       == BondParameters::Distribution::weibull);
+    c.run(M);
+    const auto sa = snapshot(a), sc = snapshot(c);
+    REQUIRE(a.breaks().size() > 0);
+    REQUIRE(sa.size() == sc.size());
+    CHECK(std::memcmp(sa.data(), sc.data(), sa.size()*sizeof(double)) == 0);
+    // The mechanisms changed the run: beta 0.3 breaks fewer bonds
+    World plain = loadedBox();
+    plain.run(N + M);
+    std::printf("strength restart: %zu breaks (plain bonds: %zu)\n",
+        a.breaks().size(), plain.breaks().size());
+    CHECK(a.breaks().size() != plain.breaks().size());
+    std::remove(file.c_str());
+}
+
 
 TEST_CASE("state file: missing, corrupt and truncated files fail cleanly",
           "[unit][state][errors]")

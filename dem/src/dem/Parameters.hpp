@@ -37,6 +37,13 @@ struct ContactParameters
 //- Parallel bond (Potyondy & Cundall 2004, doi:10.1016/j.ijrmms.2004.09.011)
 struct BondParameters
 {
+    //- How per-bond strengths are drawn from (mean, std)
+    enum class Distribution
+    {
+        normal,    //!< truncated normal: non-positive draws are redrawn
+        weibull    //!< two-parameter Weibull with that mean and std
+    };
+
     //- Bond modulus Eb [Pa]: kn_b = Eb/(2 R~) [Pa/m]            (Eq 6)
     double modulus = 1.0e9;
 
@@ -56,6 +63,21 @@ struct BondParameters
 
     //- Friction angle phi of the shear strength [rad] (paper: 0)
     double frictionAngle = 0.0;
+
+    //- Distribution of sigma_c and c over the bonds
+    Distribution strengthDistribution = Distribution::normal;
+
+    //- Moment contribution factor beta in [0, 1] of the failure check
+    //  (PFC5 pb_mcf): sigma = -Fn/A + beta |Ms| Rb/I, tau likewise [-]
+    double momentFactor = 1.0;
+
+    //- Group-wise strength reduction (the paper's section 2.2 calibration):
+    //  bonds fall into strengthGroups size classes by the smaller radius of
+    //  their pair, equal widths over the world's radius range at bonding,
+    //  group 0 the largest; group g's sigma_c and c are multiplied by
+    //  1 - groupReduction g/(strengthGroups - 1). 1 group: no reduction.
+    int strengthGroups = 1;
+    double groupReduction = 0.0;
 
     //- Pairs whose surface gap is at most this are bonded at genesis [m]
     double gapTolerance = 0.0;

@@ -1,4 +1,5 @@
 #include "dem/World.hpp"
+#include "dem/models/BondStrength.hpp"
 #include "dem/models/LinearContact.hpp"
 
 #include <algorithm>
@@ -46,23 +47,6 @@ void permute(std::vector<T>& a, const std::vector<std::int32_t>& order)
     a.swap(b);
 }
 
-double drawStrength(Random& rng, double mean, double sd)
-{
-    if (sd <= 0.0)
-    {
-        return mean;
-    }
-    // Truncated normal: redraw non-positive values
-    for (;;)
-    {
-        const double s = mean + sd*rng.normal();
-        if (s > 0.0)
-        {
-            return s;
-        }
-    }
-}
-
 } // namespace
 
 
@@ -88,6 +72,30 @@ World::World
     {
         throw std::invalid_argument("dem::World: bond modulus, kn/ks and lambda must be > 0");
     }
+    if
+    (
+        !(bond_.tensileStrengthStd >= 0) || !(bond_.cohesionStd >= 0)
+     || !(bond_.momentFactor >= 0 && bond_.momentFactor <= 1)
+     || bond_.strengthGroups < 1
+     || !(bond_.groupReduction >= 0 && bond_.groupReduction < 1)
+    )
+    {
+        throw std::invalid_argument
+        (
+            "dem::World: strength std must be >= 0, momentFactor in [0, 1], "
+            "strengthGroups >= 1, groupReduction in [0, 1)"
+        );
+    }
+    // Fails here, not at bonding, on a CoV the Weibull shape cannot give
+    models::StrengthSampler
+    (
+        bond_.tensileStrength, bond_.tensileStrengthStd,
+        bond_.strengthDistribution
+    );
+    models::StrengthSampler
+    (
+        bond_.cohesion, bond_.cohesionStd, bond_.strengthDistribution
+    );
     if (integration_.damping < 0 || integration_.damping >= 1)
     {
         throw std::invalid_argument("dem::World: damping must be in [0, 1)");
@@ -191,6 +199,16 @@ std::size_t World::bondContacts()
 
     std::vector<models::Bond> made;
     const double tanPhi = std::tan(bond_.frictionAngle);
+    const double rMax = *std::max_element(p_.radius.begin(), p_.radius.end());
+    const models::StrengthSampler tensile
+    (
+        bond_.tensileStrength, bond_.tensileStrengthStd,
+        bond_.strengthDistribution
+    );
+    const models::StrengthSampler cohesion
+    (
+        bond_.cohesion, bond_.cohesionStd, bond_.strengthDistribution
+    );
     auto existing = bonds_.begin();
     for (const std::uint64_t key : keys)
     {
@@ -221,8 +239,7 @@ std::size_t World::bondContacts()
             b, p_.radius[i], p_.radius[j], bond_.radiusMultiplier,
             bond_.modulus, bond_.stiffnessRatio
         );
-        b.sigmaC = drawStrength(random_, bond_.tensileStrength, bond_.tensileStrengthStd);
-        b.cohesion = drawStrength(random_, bond_.cohesion, bond_.cohesionStd);
+        drawStrengths(b, tensile, cohesion, rMin, rMax);
         b.tanPhi = tanPhi;
         made.push_back(b);
     }
@@ -269,13 +286,56 @@ bool World::addBond(std::int32_t i, std::int32_t j)
         b, p_.radius[i], p_.radius[j], bond_.radiusMultiplier,
         bond_.modulus, bond_.stiffnessRatio
     );
-    b.sigmaC = drawStrength(random_, bond_.tensileStrength, bond_.tensileStrengthStd);
-    b.cohesion = drawStrength(random_, bond_.cohesion, bond_.cohesionStd);
+    double rMin = 0.0, rMax = 0.0;
+    if (bond_.strengthGroups > 1)
+    {
+        rMin = *std::min_element(p_.radius.begin(), p_.radius.end());
+        rMax = *std::max_element(p_.radius.begin(), p_.radius.end());
+    }
+    drawStrengths
+    (
+        b,
+        models::StrengthSampler
+        (
+            bond_.tensileStrength, bond_.tensileStrengthStd,
+            bond_.strengthDistribution
+        ),
+        models::StrengthSampler
+        (
+            bond_.cohesion, bond_.cohesionStd, bond_.strengthDistribution
+        ),
+        rMin, rMax
+    );
     b.tanPhi = std::tan(bond_.frictionAngle);
     bonds_.insert(it, b);
     ++nBonds_;
     valid_ = false;
     return true;
+}
+
+
+void World::drawStrengths
+(
+    models::Bond& b,
+    const models::StrengthSampler& tensile,
+    const models::StrengthSampler& cohesion,
+    double rMin,
+    double rMax
+)
+{
+    b.sigmaC = tensile.draw(random_);
+    b.cohesion = cohesion.draw(random_);
+    if (bond_.strengthGroups > 1)
+    {
+        const double r = std::min(p_.radius[b.i], p_.radius[b.j]);
+        const double f = models::groupStrengthFactor
+        (
+            models::strengthGroup(r, rMin, rMax, bond_.strengthGroups),
+            bond_.strengthGroups, bond_.groupReduction
+        );
+        b.sigmaC *= f;
+        b.cohesion *= f;
+    }
 }
 
 
@@ -817,6 +877,7 @@ void World::computeForces(double dt)
     const double ksRatio = 1.0/contact_.stiffnessRatio;
     const double mu = contact_.friction;
     const bool series = contact_.stiffness == ContactParameters::Stiffness::series;
+    const double beta = bond_.momentFactor;
 
     for (Pair& c : pairs_)
     {
@@ -864,7 +925,7 @@ void World::computeForces(double dt)
         {
             models::Bond& b = bonds_[c.bond];
             models::BreakMode mode;
-            if (models::updateBond(b, k, (w[j] - w[i])*dt, dt, mode))
+            if (models::updateBond(b, k, (w[j] - w[i])*dt, dt, beta, mode))
             {
                 breaks_.push_back
                 (

@@ -18,6 +18,7 @@
 #include "dem/Random.hpp"
 #include "dem/Vec3.hpp"
 #include "dem/Wall.hpp"
+#include "dem/models/BondStrength.hpp"
 #include "dem/models/ParallelBond.hpp"
 #include "dem/neighbour/NeighbourSearch.hpp"
 
@@ -183,6 +184,16 @@ private:
     friend void io::writeState(const World&, const std::string&);
     friend void io::readState(World&, const std::string&);
 
+    //- sigma_c and c of a new bond, with the group-wise reduction over the
+    //  radius range [rMin, rMax] (unused with one strength group)
+    void drawStrengths
+    (
+        models::Bond& b,
+        const models::StrengthSampler& tensile,
+        const models::StrengthSampler& cohesion,
+        double rMin,
+        double rMax
+    );
     void rebuild();
     void reorder();
     void computeTimeStep();

@@ -320,6 +320,10 @@ void writeState(const World& w, const std::string& path)
                 p.attr("bondCohesionStd", b.cohesionStd);
                 p.attr("bondFrictionAngle", b.frictionAngle);
                 p.attr("bondGapTolerance", b.gapTolerance);
+                p.attr("bondStrengthDistribution", std::int32_t(b.strengthDistribution));
+                p.attr("bondMomentFactor", b.momentFactor);
+                p.attr("bondStrengthGroups", std::int32_t(b.strengthGroups));
+                p.attr("bondGroupReduction", b.groupReduction);
                 const IntegrationParameters& i = w.integration_;
                 p.attr("damping", i.damping);
                 p.attr("safety", i.safety);
@@ -504,6 +508,13 @@ void readState(World& w, const std::string& path)
         n.bond_.cohesionStd = p.d("bondCohesionStd");
         n.bond_.frictionAngle = p.d("bondFrictionAngle");
         n.bond_.gapTolerance = p.d("bondGapTolerance");
+        n.bond_.strengthDistribution = BondParameters::Distribution
+        (
+            p.attr<std::int32_t>("bondStrengthDistribution")
+        );
+        n.bond_.momentFactor = p.d("bondMomentFactor");
+        n.bond_.strengthGroups = p.attr<std::int32_t>("bondStrengthGroups");
+        n.bond_.groupReduction = p.d("bondGroupReduction");
         n.integration_.damping = p.d("damping");
         n.integration_.safety = p.d("safety");
         n.integration_.timeStep = p.d("fixedTimeStep");

@@ -33,7 +33,8 @@ public:
 };
 
 //- Current layout version written to the root attribute "version"
-constexpr int stateFileVersion = 1;
+//  (2: bond strength distribution, moment factor, strength groups)
+constexpr int stateFileVersion = 2;
 
 void writeState(const World& world, const std::string& path);
 

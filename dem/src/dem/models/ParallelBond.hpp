@@ -12,7 +12,12 @@
 //   dMn = -ks_b J dThn     (twist)                                   [N m]
 //   dMs = -kn_b I dThs     (bending)                                 [N m]
 // Peripheral stresses (Eq 8, 9), tension positive:
-//   sigma_max = -Fn/A + |Ms| Rb/I,   tau_max = |Fs|/A + |Mn| Rb/J    [Pa]
+//   sigma_max = -Fn/A + beta |Ms| Rb/I,  tau_max = |Fs|/A + beta |Mn| Rb/J
+//                                                                    [Pa]
+// beta in [0, 1] is the moment contribution factor (PFC5's pb_mcf; Itasca,
+// PFC 5.0 documentation, "Linear Parallel Bond Model"): 1 is Eq 8, 9; 0
+// checks the strength on the force terms alone. It only enters the failure
+// check: the bond still carries and transmits Ms and Mn in full.
 // Failure: tension if sigma_max >= sigma_c, else shear if
 //   tau_max >= tau_c = c + (Fn/A) tan(phi).
 #pragma once
@@ -77,24 +82,25 @@ inline void initialiseBond
     b.alive = 1;
 }
 
-//- Eq 8
-inline double bondTensileStress(const Bond& b)
+//- Eq 8, the moment term weighted by beta (1: the paper's Eq 8)
+inline double bondTensileStress(const Bond& b, double beta = 1.0)
 {
-    return -b.fn*b.invArea + norm(b.ms)*b.rbOverI;
+    return -b.fn*b.invArea + beta*norm(b.ms)*b.rbOverI;
 }
 
-//- Eq 9
-inline double bondShearStress(const Bond& b)
+//- Eq 9, the moment term weighted by beta (1: the paper's Eq 9)
+inline double bondShearStress(const Bond& b, double beta = 1.0)
 {
-    return norm(b.fs)*b.invArea + std::abs(b.mn)*b.rbOverJ;
+    return norm(b.fs)*b.invArea + beta*std::abs(b.mn)*b.rbOverJ;
 }
 
-//- Advance the bond by one step; dTheta = (wB - wA) dt.
-//  Returns true if it fails, with mode set.
+//- Advance the bond by one step; dTheta = (wB - wA) dt; beta the moment
+//  contribution factor of the failure check. Returns true if it fails,
+//  with mode set.
 inline bool updateBond
 (
     Bond& b, const ContactKinematics& k, const Vec3& dTheta, double dt,
-    BreakMode& mode
+    double beta, BreakMode& mode
 )
 {
     const double spinDt = k.spin*dt;
@@ -109,13 +115,13 @@ inline bool updateBond
     b.mn -= b.ksJ*dThn;
     b.ms -= b.knI*dThs;
 
-    const double sigma = bondTensileStress(b);
+    const double sigma = bondTensileStress(b, beta);
     if (sigma >= b.sigmaC)
     {
         mode = BreakMode::tension;
         return true;
     }
-    const double tau = bondShearStress(b);
+    const double tau = bondShearStress(b, beta);
     if (tau >= b.cohesion + b.fn*b.invArea*b.tanPhi)
     {
         mode = BreakMode::shear;
