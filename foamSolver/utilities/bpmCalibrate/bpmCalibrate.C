@@ -97,6 +97,8 @@ struct startValues
     scalar rc, rb;          //!< contact, bond kn/ks [-]
     scalar sigma, sigmaCv;  //!< mean sigma_c [Pa], std/mean [-]
     scalar cohesionCv;      //!< std/mean of c [-]
+    scalar cohesionRatio;   //!< c/sigma_c when it is not the knob [-]
+    scalar momentFactor;    //!< bond beta when it is not the knob [-]
     scalar q;               //!< ratio knob
     scalar density;         //!< particle density [kg/m3]
 };
@@ -118,16 +120,28 @@ dem::GenesisParameters apply
     p.contact.stiffnessRatio = k.r;
     p.bond.stiffnessRatio = k.r*s0.rb/s0.rc;
     p.bond.tensileStrength = k.s*s0.sigma;
-    p.bond.tensileStrengthStd = s0.sigmaCv*p.bond.tensileStrength;
-    if (knob == bpm::ratioKnob::cohesionRatio)
+    p.bond.momentFactor = s0.momentFactor;
+    scalar sigmaCv = s0.sigmaCv;
+    scalar cohesionCv = s0.cohesionCv;
+    scalar cohesionRatio = s0.cohesionRatio;
+    switch (knob)
     {
-        p.bond.cohesion = k.q*p.bond.tensileStrength;
+        case bpm::ratioKnob::cohesionRatio:
+            cohesionRatio = k.q;
+            break;
+        case bpm::ratioKnob::momentFactor:
+            p.bond.momentFactor = k.q;
+            break;
+        case bpm::ratioKnob::strengthCoV:
+            sigmaCv = k.q;
+            cohesionCv = k.q;
+            break;
+        case bpm::ratioKnob::none:
+            break;
     }
-    else
-    {
-        p.bond.cohesion = k.s*base.bond.cohesion;
-    }
-    p.bond.cohesionStd = s0.cohesionCv*p.bond.cohesion;
+    p.bond.tensileStrengthStd = sigmaCv*p.bond.tensileStrength;
+    p.bond.cohesion = cohesionRatio*p.bond.tensileStrength;
+    p.bond.cohesionStd = cohesionCv*p.bond.cohesion;
     p.packing.density = density;
     return p;
 }
@@ -238,6 +252,7 @@ void writeCalibrated
         << "    tensileStrengthStd  " << p.bond.tensileStrengthStd << ";" << nl
         << "    cohesion            " << p.bond.cohesion << ";" << nl
         << "    cohesionStd         " << p.bond.cohesionStd << ";" << nl
+        << "    momentFactor        " << p.bond.momentFactor << ";" << nl
         << "}" << nl << nl
         << "// ************************************************************"
         << "************* //" << nl;
@@ -300,13 +315,34 @@ int main(int argc, char *argv[])
     s0.sigmaCv = base.bond.tensileStrengthStd/base.bond.tensileStrength;
     s0.cohesionCv =
         base.bond.cohesion > 0 ? base.bond.cohesionStd/base.bond.cohesion : 0;
-    s0.q = calib.start
+    s0.cohesionRatio = calib.start
     (
-        "ratio", base.bond.cohesion/base.bond.tensileStrength
+        "cohesionRatio", base.bond.cohesion/base.bond.tensileStrength
     );
+    s0.momentFactor = calib.start("momentFactor", base.bond.momentFactor);
+    switch (calib.knob)
+    {
+        case bpm::ratioKnob::cohesionRatio:
+            s0.q = calib.start("ratio", s0.cohesionRatio);
+            s0.cohesionRatio = s0.q;
+            break;
+        case bpm::ratioKnob::momentFactor:
+            s0.q = calib.start("ratio", s0.momentFactor);
+            break;
+        case bpm::ratioKnob::strengthCoV:
+            s0.q = calib.start("ratio", s0.sigmaCv);
+            break;
+        case bpm::ratioKnob::none:
+            s0.q = 1;
+            break;
+    }
     s0.density = calib.start("density", base.packing.density);
 
-    if (s0.q < calib.ratioMin || s0.q > calib.ratioMax)
+    if
+    (
+        calib.knob != bpm::ratioKnob::none
+     && (s0.q < calib.ratioMin || s0.q > calib.ratioMax)
+    )
     {
         bpm::invalidEntry
         (
@@ -369,6 +405,12 @@ int main(int argc, char *argv[])
     settings.qMin = calib.ratioMin;
     settings.qMax = calib.ratioMax;
     settings.fixedRatio = calib.knob == bpm::ratioKnob::none;
+    settings.bDefault = calib.bDefault;
+    settings.bMin = calib.bMin;
+    settings.bMax = calib.bMax;
+    settings.dDefault = calib.dDefault;
+    settings.dMin = calib.dMin;
+    settings.dMax = calib.dMax;
     settings.nuHold = 0.5*calib.poissonRatio.tolerance;
 
     const fileName outDir(runTime.globalPath()/"postProcessing"/"calibration");

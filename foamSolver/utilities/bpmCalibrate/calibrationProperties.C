@@ -18,6 +18,8 @@ Foam::bpm::ratioKnobNames
 ({
     { ratioKnob::none, "none" },
     { ratioKnob::cohesionRatio, "cohesionRatio" },
+    { ratioKnob::momentFactor, "momentFactor" },
+    { ratioKnob::strengthCoV, "strengthCoV" },
 });
 
 
@@ -132,6 +134,27 @@ Foam::bpm::calibrationProperties::calibrationProperties(const Time& runTime)
         ratioKnobNames, "ratioKnob", *this, ratioKnob::cohesionRatio
     );
 
+    // Each knob's range and the signs of its effects: a larger c/sigma_c
+    // suppresses shear failure (UCS up, T little); a smaller beta takes
+    // the bending moment out of the failure check, which compression
+    // loads more than tension (UCS/T up as beta falls); a wider strength
+    // scatter gives tension weak links to localise at (T down faster
+    // than UCS: UCS/T up, UCS down)
+    if (knob == ratioKnob::momentFactor)
+    {
+        ratioMin = 0.01;
+        ratioMax = 1;
+        bDefault = -0.3; bMin = -3; bMax = -0.02;
+        dDefault = -0.3; dMin = -1; dMax = 0.5;
+    }
+    else if (knob == ratioKnob::strengthCoV)
+    {
+        ratioMin = 0.02;
+        ratioMax = 1;
+        bDefault = 0.3; bMin = 0.02; bMax = 3;
+        dDefault = -0.3; dMin = -1; dMax = 0.5;
+    }
+
     ratioMin = getCheckedOrDefault
     (
         *this, "ratioMin", ratioMin, positive, "a knob value > 0"
@@ -167,7 +190,8 @@ Foam::bpm::calibrationProperties::calibrationProperties(const Time& runTime)
             static const wordList known
             ({
                 "contactModulus", "bondModulus", "stiffnessRatio",
-                "tensileStrength", "ratio", "density"
+                "tensileStrength", "ratio", "cohesionRatio", "momentFactor",
+                "density"
             });
             if (!known.found(e.keyword()))
             {

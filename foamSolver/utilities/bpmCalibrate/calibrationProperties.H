@@ -53,9 +53,9 @@ Usage
         targets/density   | bulk density rho_p (1 - n) [kg/m3] | no | not calibrated
         tensileTest       | directTension or brazilian          | no | directTension
         maxIterations     | >= 1                                | no | 10
-        ratioKnob         | cohesionRatio (c/sigma_c = tau_c/sigma_c at phi 0), or none | no | cohesionRatio
+        ratioKnob         | cohesionRatio (c/sigma_c = tau_c/sigma_c at phi 0), momentFactor (beta), strengthCoV (std/mean of the strengths), or none | no | cohesionRatio
         start entries     | > 0                                 | no | demProperties
-        ratioMin, ratioMax | 0 < min < max                      | no | 0.1, 10
+        ratioMin, ratioMax | 0 < min < max                      | no | knob's: 0.1-10, 0.01-1, 0.02-1
         stiffnessRatioMin, stiffnessRatioMax | 0 < min < max    | no | 1, 10
         <test>Coeffs      | bpmLabTest's coefficients           | no | bpmLabTest's
     \endtable
@@ -86,7 +86,9 @@ namespace bpm
 enum class ratioKnob
 {
     none,           //!< UCS/T not calibrated (T reported only)
-    cohesionRatio   //!< c = q sigma_c (tau_c/sigma_c at frictionAngle 0)
+    cohesionRatio,  //!< c = q sigma_c (tau_c/sigma_c at frictionAngle 0)
+    momentFactor,   //!< bond/momentFactor beta = q (PFC's pb_mcf)
+    strengthCoV     //!< std/mean of sigma_c and of c = q
 };
 
 extern const bpmCompat::enumNames<ratioKnob> ratioKnobNames;
@@ -120,6 +122,11 @@ public:
 
         scalar ratioMin = 0.1;
         scalar ratioMax = 10;
+
+        //- d ln(UCS/T)/d ln q and d ln(UCS/s)/d ln q: defaults and bounds of
+        //  the secants, signed by how the knob moves UCS/T and UCS
+        scalar bDefault = 0.3, bMin = 0.02, bMax = 3;
+        scalar dDefault = 0.3, dMin = -0.5, dMax = 1;
         scalar stiffnessRatioMin = 1;
         scalar stiffnessRatioMax = 10;
 
