@@ -103,6 +103,12 @@ dem::ContactParameters Foam::bpm::readContactParameters
     p.friction =
         getChecked(dict, "friction", nonNegative, "a coefficient >= 0");
 
+    p.rollingFriction = getCheckedOrDefault
+    (
+        dict, "rollingFriction", 0.0, nonNegative,
+        "a rolling resistance coefficient >= 0"
+    );
+
     return p;
 }
 

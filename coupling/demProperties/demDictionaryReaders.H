@@ -26,6 +26,7 @@ Usage
         stiffnessRatio  2.5;        // kn/ks [-]
         friction        0.5;        // mu [-]
         wallFriction    0;          // particle-wall mu [-]
+        rollingFriction 0;          // mu_r [-], unbonded contacts
 
         // stiffness series only: per-particle values, combined in series
         // normalStiffness 1e7;     // [N/m]
@@ -40,6 +41,7 @@ Usage
         stiffnessRatio  | kn/ks [-], > 0                | modulus mode |
         friction        | Coulomb coefficient [-], >= 0 | yes |
         wallFriction    | particle-wall coefficient, >= 0 | no | 0
+        rollingFriction | rolling resistance mu_r [-], >= 0 | no | 0
         normalStiffness | particle kn [N/m], > 0        | series mode |
         shearStiffness  | particle ks [N/m], > 0        | series mode |
     \endtable

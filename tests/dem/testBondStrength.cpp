@@ -153,8 +153,10 @@ TEST_CASE("bond strength: Weibull left tail follows its CDF",
     std::printf("weibull tail: k = %.6f, P(s < mu/2) = %.5f, sampled %.5f\n",
         sampler.shape(), p, f);
     CHECK(std::abs(f - p) < 5*std::sqrt(p*(1 - p)/double(n)));
-    // The normal of the same CoV has fewer weak bonds: Phi(-1.25) = 0.1056
-    CHECK(p > 0.1056);
+    // Hand value of the CDF (Python, math.lgamma bisection): k = 2.6956,
+    // P = 0.10639; the normal of the same CoV gives Phi(-1.25) = 0.10565
+    CHECK(sampler.shape() == Approx(2.6956).margin(1e-4));
+    CHECK(p == Approx(0.10639).margin(1e-5));
 }
 
 

@@ -164,3 +164,70 @@ TEST_CASE("series stiffness (Eq 4, 5): collision duration uses kA kB/(kA+kB)",
     // Sampled once per step: the peak is missed by at most (w dt)^2/8
     CHECK(maxOverlap == Approx(peak).epsilon(1e-3));
 }
+
+
+TEST_CASE("rolling resistance: Mr = kr theta up to mu_r Rbar Fn, then holds",
+          "[physics][contact][rolling]")
+{
+    // Two equal spheres overlapping by delta, held in place, spun oppositely
+    // about y at omega: the contact points move together (no shear) and the
+    // relative bending rotation is 2 omega t. Expected (rrlinear):
+    // Rbar = R/2, kr = ks Rbar^2, Mr = -kr 2 omega t y until |Mr| reaches
+    // mu_r Rbar Fn, Fn = kn delta; the moment on B is Mr (F is along n).
+    const double R = 1e-3, rho = 2600, Ec = 1e9, ratio = 2.5;
+    const double delta = 1e-6, omega = 10.0, muR = 0.1;
+    const double kn = 2*R*Ec, ks = kn/ratio;
+    const double rBar = 0.5*R, kr = ks*rBar*rBar;
+    const double mMax = muR*rBar*kn*delta;
+    for (const double mu : {muR, 0.0})
+    {
+        ContactParameters cp;
+        cp.modulus = Ec;
+        cp.stiffnessRatio = ratio;
+        cp.rollingFriction = mu;
+        IntegrationParameters ip;
+        ip.damping = 0.0;
+        ip.timeStep = 1e-7;
+        World world(cp, BondParameters{}, ip);
+        const std::int32_t a = world.addParticle
+        (
+            {0, 0, 0}, R, rho, {0, 0, 0}, Fixity::fixAll
+        );
+        const std::int32_t b = world.addParticle
+        (
+            {2*R - delta, 0, 0}, R, rho, {0, 0, 0}, Fixity::fixAll
+        );
+        world.particles().w[a] = {0, -omega, 0};
+        world.particles().w[b] = {0, omega, 0};
+        const double dt = ip.timeStep;
+        // Slip begins at theta_s = mMax/kr
+        const auto kSlip = std::uint64_t(mMax/(kr*2*omega*dt));
+        double maxErr = 0.0;
+        for (std::uint64_t k = 1; k <= 2*kSlip; ++k)
+        {
+            world.step();
+            const std::int32_t j = world.indexOf(1);
+            const Vec3 M = world.particles().m[j];
+            if (mu == 0.0)
+            {
+                maxErr = std::max(maxErr, norm(M));
+                continue;
+            }
+            const double expected = std::min(kr*2*omega*double(k)*dt, mMax);
+            maxErr = std::max(maxErr, std::abs(-M.y/expected - 1));
+            CHECK(std::abs(M.x) + std::abs(M.z) < 1e-12*mMax);
+        }
+        std::printf("rolling mu_r %.1f: kSlip %llu, max error %.3g\n",
+            mu, (unsigned long long)kSlip, maxErr);
+        if (mu > 0.0)
+        {
+            // Exact accumulation of the linear spring; the cap is exact
+            CHECK(maxErr < 1e-9);
+            CHECK(norm(world.pairs().front().mr) == Approx(mMax).epsilon(1e-12));
+        }
+        else
+        {
+            CHECK(maxErr == 0.0);   // mu_r = 0: free rolling, as before
+        }
+    }
+}

@@ -23,7 +23,10 @@ std::string tmpName(const char* tag)
 
 //- A bonded box under a moving platen and servo side walls, weak enough
 //  that bonds break, with frequent re-sorting (every state path exercised)
-World loadedBox(void (*adjust)(BondParameters&) = nullptr)
+World loadedBox
+(
+    void (*adjust)(BondParameters&) = nullptr, double rollingFriction = 0
+)
 {
     PackingParameters pp;
     pp.nParticles = 600;
@@ -37,6 +40,7 @@ World loadedBox(void (*adjust)(BondParameters&) = nullptr)
     cp.modulus = 1e8;
     cp.stiffnessRatio = 2.5;
     cp.friction = 0.5;
+    cp.rollingFriction = rollingFriction;
     BondParameters bp;
     bp.modulus = 1e8;
     bp.stiffnessRatio = 2.5;
@@ -86,6 +90,7 @@ std::vector<double> snapshot(const World& w)
     for (const Pair& c : w.pairs())
     {
         s.push_back(c.fs.x); s.push_back(c.fs.z);
+        s.push_back(c.mr.x); s.push_back(c.mr.y);
     }
     for (const Wall& W : w.walls())
     {
@@ -128,11 +133,12 @@ TEST_CASE("state file: N steps, write, read, M steps equals N + M",
     std::remove(file.c_str());
 }
 
-TEST_CASE("state file: the strength mechanisms' parameters survive a restart "
-          "bit for bit", "[unit][state]")
+TEST_CASE("state file: the strength mechanisms' parameters and rolling "
+          "resistance survive a restart bit for bit", "[unit][state]")
 {
-    // Weibull strengths, beta 0.3 and 3 strength groups: a world read into
-    // default parameters (beta 1, normal, 1 group) must carry on exactly
+    // Weibull strengths, beta 0.3, 3 strength groups, rolling resistance
+    // 0.2: a world read into default parameters (beta 1, normal, 1 group,
+    // no rolling resistance) must carry on exactly
     const auto adjust = [](BondParameters& bp)
     {
         bp.strengthDistribution = BondParameters::Distribution::weibull;
@@ -141,14 +147,21 @@ TEST_CASE("state file: the strength mechanisms' parameters survive a restart "
         bp.groupReduction = 0.5;
     };
     const std::uint64_t N = 1000, M = 1000;
-    World a = loadedBox(adjust);
+    World a = loadedBox(adjust, 0.2);
     a.run(N + M);
-    World b = loadedBox(adjust);
+    World b = loadedBox(adjust, 0.2);
     b.run(N);
+    std::size_t rolling = 0;
+    for (const Pair& c : b.pairs())
+    {
+        rolling += norm2(c.mr) > 0;
+    }
+    REQUIRE(rolling > 0);       // the rolling history is there to save
     const std::string file = tmpName("strength");
     io::writeState(b, file);
     World c(ContactParameters{}, BondParameters{}, IntegrationParameters{});
     io::readState(c, file);
+    CHECK(c.contactParameters().rollingFriction == 0.2);
     CHECK(c.bondParameters().momentFactor == 0.3);
     CHECK(c.bondParameters().strengthGroups == 3);
     CHECK(c.bondParameters().groupReduction == 0.5);
@@ -162,8 +175,9 @@ TEST_CASE("state file: the strength mechanisms' parameters survive a restart "
     // The mechanisms changed the run: beta 0.3 breaks fewer bonds
     World plain = loadedBox();
     plain.run(N + M);
-    std::printf("strength restart: %zu breaks (plain bonds: %zu)\n",
-        a.breaks().size(), plain.breaks().size());
+    std::printf("strength restart: %zu breaks (plain bonds: %zu), %zu "
+        "contacts with rolling history\n",
+        a.breaks().size(), plain.breaks().size(), rolling);
     CHECK(a.breaks().size() != plain.breaks().size());
     std::remove(file.c_str());
 }

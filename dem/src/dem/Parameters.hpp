@@ -32,6 +32,11 @@ struct ContactParameters
 
     //- Particle-particle Coulomb friction coefficient mu [-]
     double friction = 0.5;
+
+    //- Rolling resistance coefficient mu_r [-] of unbonded particle-particle
+    //  contacts (PFC's rrlinear): kr = ks Rbar^2, |Mr| <= mu_r Rbar Fn,
+    //  Rbar = RA RB/(RA + RB). 0: none (free rolling)
+    double rollingFriction = 0.0;
 };
 
 //- Parallel bond (Potyondy & Cundall 2004, doi:10.1016/j.ijrmms.2004.09.011)

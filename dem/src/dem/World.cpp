@@ -573,6 +573,7 @@ void World::reorder()
         {
             std::swap(c.i, c.j);
             c.fs = -c.fs;
+            c.mr = -c.mr;
         }
     }
     std::sort
@@ -658,6 +659,7 @@ void World::rebuild()
         c.bond = -1;
         c.pad_ = 0;
         c.fs = {0, 0, 0};
+        c.mr = {0, 0, 0};
         if (kb == k)
         {
             c.bond = std::int32_t(b);
@@ -674,6 +676,7 @@ void World::rebuild()
         if (o < no && pairKey(pairs_[o].i, pairs_[o].j) == k)
         {
             c.fs = pairs_[o].fs;
+            c.mr = pairs_[o].mr;
         }
         scratchPairs_.push_back(c);
     }
@@ -776,6 +779,12 @@ void World::computeTimeStep()
         }
         double ti = kn, tj = kn;
         double ri = ks*Ri*Ri, rj = ks*Rj*Rj;
+        if (contact_.rollingFriction > 0)
+        {
+            const double rBar = Ri*Rj/(Ri + Rj);
+            ri += ks*rBar*rBar;
+            rj += ks*rBar*rBar;
+        }
         if (c.bond >= 0)
         {
             const models::Bond& b = bonds_[c.bond];
@@ -878,6 +887,7 @@ void World::computeForces(double dt)
     const double mu = contact_.friction;
     const bool series = contact_.stiffness == ContactParameters::Stiffness::series;
     const double beta = bond_.momentFactor;
+    const double muR = contact_.rollingFriction;
 
     for (Pair& c : pairs_)
     {
@@ -888,6 +898,7 @@ void World::computeForces(double dt)
         if (c.bond < 0 && r2 >= cut*cut)
         {
             c.fs = {0, 0, 0};
+            c.mr = {0, 0, 0};
             continue;
         }
         if (r2 <= 0.0)
@@ -915,10 +926,18 @@ void World::computeForces(double dt)
                 ks = kn*ksRatio;
             }
             F = models::linearContactForce(k, kn, ks, mu, dt, c.fs);
+            if (muR > 0.0 && c.bond < 0)
+            {
+                M = models::rollingResistanceMoment
+                (
+                    k, R[i], R[j], kn, ks, muR, (w[j] - w[i])*dt, dt, c.mr
+                );
+            }
         }
         else
         {
             c.fs = {0, 0, 0};
+            c.mr = {0, 0, 0};
         }
 
         if (c.bond >= 0)

@@ -65,13 +65,14 @@ struct Particles
     std::size_t size() const { return x.size(); }
 };
 
-//- A contact candidate: shear history and the pair's bond (or -1)
+//- A contact candidate: shear and rolling history and the pair's bond (or -1)
 struct Pair
 {
     std::int32_t i, j;
     std::int32_t bond;
     std::int32_t pad_;
     Vec3 fs;
+    Vec3 mr;    //!< rolling-resistance moment on j [N m] (unbonded contacts)
 };
 
 //- A particle-wall contact candidate

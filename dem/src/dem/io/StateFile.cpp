@@ -310,6 +310,7 @@ void writeState(const World& w, const std::string& path)
                 p.attr("contactModulus", c.modulus);
                 p.attr("contactStiffnessRatio", c.stiffnessRatio);
                 p.attr("contactFriction", c.friction);
+                p.attr("contactRollingFriction", c.rollingFriction);
                 const BondParameters& b = w.bond_;
                 p.attr("bondModulus", b.modulus);
                 p.attr("bondStiffnessRatio", b.stiffnessRatio);
@@ -364,6 +365,7 @@ void writeState(const World& w, const std::string& path)
                 p.field("j", s, [](const Pair& e) { return e.j; });
                 p.field("bond", s, [](const Pair& e) { return e.bond; });
                 p.field("fs", s, [](const Pair& e) { return e.fs; });
+                p.field("mr", s, [](const Pair& e) { return e.mr; });
             }
             {
                 Handle g = makeGroup(ctx, file, "bonds");
@@ -499,6 +501,7 @@ void readState(World& w, const std::string& path)
         n.contact_.modulus = p.d("contactModulus");
         n.contact_.stiffnessRatio = p.d("contactStiffnessRatio");
         n.contact_.friction = p.d("contactFriction");
+        n.contact_.rollingFriction = p.d("contactRollingFriction");
         n.bond_.modulus = p.d("bondModulus");
         n.bond_.stiffnessRatio = p.d("bondStiffnessRatio");
         n.bond_.radiusMultiplier = p.d("bondRadiusMultiplier");
@@ -619,6 +622,7 @@ void readState(World& w, const std::string& path)
         const auto j = p.get<std::int32_t>("j", nc);
         const auto bond = p.get<std::int32_t>("bond", nc);
         const auto fs = p.vec("fs", nc);
+        const auto mr = p.vec("mr", nc);
         n.pairs_.resize(nc);
         for (std::size_t k = 0; k < nc; ++k)
         {
@@ -628,7 +632,7 @@ void readState(World& w, const std::string& path)
             {
                 checkIndex("/pairs/bond", bond[k], std::int64_t(n.bonds_.size()));
             }
-            n.pairs_[k] = Pair{i[k], j[k], bond[k], 0, fs[k]};
+            n.pairs_[k] = Pair{i[k], j[k], bond[k], 0, fs[k], mr[k]};
         }
     }
     {

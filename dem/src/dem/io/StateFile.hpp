@@ -33,8 +33,9 @@ public:
 };
 
 //- Current layout version written to the root attribute "version"
-//  (2: bond strength distribution, moment factor, strength groups)
-constexpr int stateFileVersion = 2;
+//  (2: bond strength distribution, moment factor, strength groups;
+//   3: rolling resistance, contactRollingFriction and /pairs/mr)
+constexpr int stateFileVersion = 3;
 
 void writeState(const World& world, const std::string& path);
 

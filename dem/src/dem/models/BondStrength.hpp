@@ -6,9 +6,9 @@
 //   weibull   lambda (-ln(1 - U))^(1/k), U uniform in [0, 1):
 //             shape k from v^2 = Gamma(1 + 2/k)/Gamma(1 + 1/k)^2 - 1,
 //             scale lambda = mu/Gamma(1 + 1/k), so the mean and std are
-//             exactly mu and s (Weibull 1951, J Appl Mech 18:293-297).
-//             Its left tail is fatter than the normal's: the weak bonds
-//             that localise a tensile failure.
+//             exactly mu and s (Weibull 1951, J Appl Mech 18:293-297):
+//             never negative (no truncation), the weakest-link law of
+//             brittle strength.
 //
 // Group-wise strength reduction (the paper, section 2.2: the bonds made by
 // each generation of smaller particles have their own, lower strengths):
