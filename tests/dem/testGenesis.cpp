@@ -145,6 +145,37 @@ TEST_CASE("genesis: same seed gives the same sample bit for bit",
 }
 
 
+TEST_CASE("genesis: installation is free-rolling whatever rollingFriction",
+          "[unit][genesis]")
+{
+    // The sample's rolling resistance is for its loading; the packing and
+    // installation must not see it (it would hold the packing looser):
+    // same particles and bonds bit for bit, the parameter kept for later
+    auto make = [](double muR)
+    {
+        GenesisParameters gp = smallSample(5, 0.009);
+        gp.contact.rollingFriction = muR;
+        GenesisReport r;
+        return generateSample(gp, r);
+    };
+    const World a = make(0.0), b = make(0.3);
+    CHECK(b.contactParameters().rollingFriction == 0.3);
+    REQUIRE(a.particles().size() == b.particles().size());
+    REQUIRE(a.bonds().size() == b.bonds().size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < a.particles().size(); ++i)
+    {
+        const Vec3 d = a.particles().x[i] - b.particles().x[i];
+        differ += (d.x != 0 || d.y != 0 || d.z != 0);
+    }
+    for (std::size_t k = 0; k < a.bonds().size(); ++k)
+    {
+        differ += a.bonds()[k].j != b.bonds()[k].j;
+    }
+    CHECK(differ == 0);
+}
+
+
 TEST_CASE("genesis: bad parameters are refused before any work",
           "[unit][genesis]")
 {

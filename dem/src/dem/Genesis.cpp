@@ -367,6 +367,11 @@ World generateSample
     const auto t1 = Clock::now();
     ContactParameters installContact = params.contact;
     installContact.friction = params.install.friction;
+    // Free rolling while installing: rolling resistance is a property of the
+    // bonded material's broken contacts, and during the genesis it would
+    // only hold the packing looser (coordination 2.9 instead of 3.7 at
+    // mu_r = 0.2 on the lab-test tutorial sample)
+    installContact.rollingFriction = 0.0;
     IntegrationParameters installIntegration = params.integration;
     installIntegration.damping = 0.7;
     installIntegration.gravity = Vec3{0, 0, 0};

@@ -4,7 +4,8 @@
 //   1 pack       radius expansion in a box (dem::packBox)
 //   2 install    servo-control all six walls to a small isotropic stress,
 //                unbonded and, as in PFC's genesis, frictionless by default
-//                (the locked-in stress); done when every wall is within
+//                (the locked-in stress), always free-rolling (contact
+//                rollingFriction off); done when every wall is within
 //                tolerance and the unbalanced-force ratio is small
 //   3 floaters   a floater has fewer than minContacts contacts (wall
 //                contacts count, as PFC counts them). Each round grows
