@@ -367,3 +367,61 @@ TEST_CASE("lab test: extracting particles keeps the bonds' state",
     CHECK(part.particles().size() == (all.size() + 1)/2);
     CHECK(part.nBonds() == both);
 }
+
+
+TEST_CASE("lab test: UCS/T rises as the moment factor beta falls",
+          "[physics][labtest][bondStrength]")
+{
+    // The calibration keyword (doc/models/bondStrength.md): with c >>
+    // sigma_c the uniaxial test breaks bonds by bending, which beta < 1
+    // discounts, while direct tension pulls them. Measured on the
+    // 1030-particle tutorial sample: UCS/T 2.7, 4.7, 11.7 at beta 1, 0.5, 0
+    // (doc/validation.md). Here, 330 particles (measured 3.43, 4.74,
+    // 16.9): the ratio must rise strictly at each step and at least double
+    // from beta 1 to 0 (a weaker bound than the measured 4.9x: a
+    // 6-particle-wide sample has a noisy peak, and the bound only has to
+    // catch beta losing its effect).
+    double previous = 0.0, first = 0.0;
+    for (const double beta : {1.0, 0.5, 0.0})
+    {
+        GenesisParameters gp;
+        gp.packing.lo = Vec3{0, 0, 0};
+        gp.packing.hi = Vec3{0.009, 0.009, 0.013};
+        gp.packing.rMin = 0.5e-3;
+        gp.packing.rMax = 1.0e-3;
+        gp.packing.porosity = 0.4;
+        gp.packing.modulus = 1e8;
+        gp.packing.relaxSteps = 200;
+        gp.packing.seed = 2;
+        gp.seed = 2;
+        gp.contact = contactModel();
+        // sigma_c/Eb = 3e-3 (the tutorial's 5e-3) keeps the beta = 0 peak
+        // within 8 % strain; the installation stress scaled with it
+        gp.bond = bondModel(3e5, 3e6);
+        gp.bond.momentFactor = beta;
+        gp.install.stress = 3e4;
+        gp.install.friction = 0.5;
+        GenesisReport report;
+        const World sample = generateSample(gp, report);
+        LabTestParameters p;
+        p.strainRate = 1.0;
+        p.maxStrain = 0.08;
+        const LabTestResult u = uniaxialCompression(sample, p);
+        const LabTestResult t = directTension(sample, p);
+        const double ratio = u.strength/t.strength;
+        std::printf("beta %.1f: UCS %.6g Pa, T %.6g Pa, UCS/T %.4f\n",
+            beta, u.strength, t.strength, ratio);
+        CHECK(u.stop == LabTestStop::postPeak);
+        CHECK(t.stop == LabTestStop::postPeak);
+        if (beta == 1.0)
+        {
+            first = ratio;
+        }
+        else
+        {
+            CHECK(ratio > previous);
+        }
+        previous = ratio;
+    }
+    CHECK(previous > 2.0*first);
+}
