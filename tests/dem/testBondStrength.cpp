@@ -196,6 +196,25 @@ TEST_CASE("bond strength: group-wise reduction by the smaller radius",
         CHECK(b.cohesion == Approx(3e6*f).epsilon(1e-15));
     }
 
+    // addBond (one bond at a time, as extractParticles does) groups alike,
+    // also after a particle is added and the radius range changes
+    World one(ContactParameters{}, bp, IntegrationParameters{});
+    one.addParticle({0, 0, 0}, R, rho);
+    one.addParticle({2*R, 0, 0}, R, rho);
+    one.addParticle({3*R + r, 0, 0}, r, rho);
+    REQUIRE(one.addBond(0, 1));
+    REQUIRE(one.addBond(1, 2));
+    CHECK(one.bonds()[0].sigmaC == Approx(2e6).epsilon(1e-15));
+    CHECK(one.bonds()[1].sigmaC == Approx(1.2e6).epsilon(1e-15));
+    // A particle of 2 mm widens the range to [0.5, 2] mm (groups split at
+    // 1.25 mm): a new bond of a 1 mm particle is in group 1 now
+    one.addParticle({-3*R, 0, 0}, 2*R, rho);
+    REQUIRE(one.addBond(0, 3));
+    const models::Bond& late = one.bonds()[1];   // sorted: (0, 1), (0, 3)
+    REQUIRE(late.j == 3);
+    CHECK(late.sigmaC == Approx(1.2e6).epsilon(1e-15));
+    CHECK(late.cohesion == Approx(1.8e6).epsilon(1e-15));
+
     bp.groupReduction = 1.0;
     CHECK_THROWS_AS
     (

@@ -131,6 +131,7 @@ std::int32_t World::addParticle
     p_.fixity.push_back(fixity);
     p_.symmetry.push_back(0);
     p_.id.push_back(nextId_++);
+    radiusRangeValid_ = false;
     valid_ = false;
     sorted_ = false;
     return std::int32_t(p_.size() - 1);
@@ -150,6 +151,7 @@ void World::setRadius(std::int32_t i, double radius)
     const double density = p_.mass[i]/(4.0/3.0*pi*std::pow(p_.radius[i], 3));
     const double mass = 4.0/3.0*pi*radius*radius*radius*density;
     p_.radius[i] = radius;
+    radiusRangeValid_ = false;
     p_.mass[i] = mass;
     p_.invMass[i] = 1.0/mass;
     p_.invInertia[i] = 1.0/(0.4*mass*radius*radius);
@@ -286,12 +288,15 @@ bool World::addBond(std::int32_t i, std::int32_t j)
         b, p_.radius[i], p_.radius[j], bond_.radiusMultiplier,
         bond_.modulus, bond_.stiffnessRatio
     );
-    double rMin = 0.0, rMax = 0.0;
-    if (bond_.strengthGroups > 1)
+    // The radius range of the groups, cached: extractParticles adds every
+    // bond of a sample one by one
+    if (bond_.strengthGroups > 1 && !radiusRangeValid_)
     {
-        rMin = *std::min_element(p_.radius.begin(), p_.radius.end());
-        rMax = *std::max_element(p_.radius.begin(), p_.radius.end());
+        radiusMin_ = *std::min_element(p_.radius.begin(), p_.radius.end());
+        radiusMax_ = *std::max_element(p_.radius.begin(), p_.radius.end());
+        radiusRangeValid_ = true;
     }
+    const double rMin = radiusMin_, rMax = radiusMax_;
     drawStrengths
     (
         b,
@@ -363,6 +368,7 @@ void World::deleteBond(std::size_t b)
 
 std::size_t World::removeParticles(const std::vector<std::int32_t>& indices)
 {
+    radiusRangeValid_ = false;
     const std::size_t n = p_.size();
     std::vector<std::int32_t> newIndex(n, 0);
     for (const std::int32_t i : indices)

@@ -236,6 +236,9 @@ private:
     std::size_t nScaled_ = 0;
     bool valid_ = false;
     bool sorted_ = false;
+    // Radius range for addBond's strength groups; not state (recomputed)
+    double radiusMin_ = 0.0, radiusMax_ = 0.0;
+    bool radiusRangeValid_ = false;
     mutable WorldStatistics stats_;
 };
 
