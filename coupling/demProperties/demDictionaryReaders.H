@@ -26,6 +26,7 @@ Usage
         stiffnessRatio  2.5;        // kn/ks [-]
         friction        0.5;        // mu [-]
         wallFriction    0;          // particle-wall mu [-]
+        rollingFriction 0;          // mu_r [-], unbonded contacts
 
         // stiffness series only: per-particle values, combined in series
         // normalStiffness 1e7;     // [N/m]
@@ -40,6 +41,7 @@ Usage
         stiffnessRatio  | kn/ks [-], > 0                | modulus mode |
         friction        | Coulomb coefficient [-], >= 0 | yes |
         wallFriction    | particle-wall coefficient, >= 0 | no | 0
+        rollingFriction | rolling resistance mu_r [-], >= 0 | no | 0
         normalStiffness | particle kn [N/m], > 0        | series mode |
         shearStiffness  | particle ks [N/m], > 0        | series mode |
     \endtable
@@ -58,6 +60,10 @@ Usage
         cohesionStd         0;      // [Pa]
         frictionAngle       0;      // phi [deg]: tau_c = c + sigma tan(phi)
         gapTolerance        0;      // bond pairs with gap <= this [m]
+        strengthDistribution normal; // normal | weibull (same mean, std)
+        momentFactor        1;      // beta: sigma = -Fn/A + beta|Ms|Rb/I
+        strengthGroups      1;      // size classes of the group reduction
+        groupReduction      0;      // group g: strengths x (1 - r g/(N-1))
     }
     \endverbatim
 
@@ -72,7 +78,12 @@ Usage
         cohesionStd        | c std [Pa], >= 0            | no  | 0
         frictionAngle      | phi [deg], in [0, 90)       | no  | 0
         gapTolerance       | bonding gap [m], >= 0       | no  | 0
+        strengthDistribution | normal or weibull         | no  | normal
+        momentFactor       | beta [-], in [0, 1]         | no  | 1
+        strengthGroups     | N [-], integer >= 1         | no  | 1
+        groupReduction     | r [-], in [0, 1)            | no  | 0
     \endtable
+    (doc/models/bondStrength.md)
 
     Sub-dictionary \c integration (leapfrog, local non-viscous damping):
     \table
@@ -163,6 +174,10 @@ struct particleStiffnessParameters
 //- Names of dem::ContactParameters::Stiffness: modulus, series
 extern const bpmCompat::enumNames<dem::ContactParameters::Stiffness>
     contactStiffnessNames;
+
+//- Names of dem::BondParameters::Distribution: normal, weibull
+extern const bpmCompat::enumNames<dem::BondParameters::Distribution>
+    bondStrengthDistributionNames;
 
 //- Names of dem::Wall::Motion: fixed, velocity, servo
 extern const bpmCompat::enumNames<dem::Wall::Motion> wallMotionNames;

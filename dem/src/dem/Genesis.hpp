@@ -4,7 +4,8 @@
 //   1 pack       radius expansion in a box (dem::packBox)
 //   2 install    servo-control all six walls to a small isotropic stress,
 //                unbonded and, as in PFC's genesis, frictionless by default
-//                (the locked-in stress); done when every wall is within
+//                (the locked-in stress), always free-rolling (contact
+//                rollingFriction off); done when every wall is within
 //                tolerance and the unbalanced-force ratio is small
 //   3 floaters   a floater has fewer than minContacts contacts (wall
 //                contacts count, as PFC counts them). Each round grows
@@ -78,6 +79,14 @@ struct InstallParameters
 {
     double stress = 0.0;        //!< compressive stress [Pa]; 0: walls fixed
     double friction = 0.0;      //!< particle friction while installing [-]
+    //- Contact modulus and kn/ks while installing (modulus mode) [Pa], [-];
+    //  0: the case's. A fixed installation stiffness makes the installed
+    //  geometry independent of the case's Ec and kn/ks (bpmCalibrate: the
+    //  same packing and installation at every iteration); the bonded
+    //  sample's contacts then carry the installed overlaps at the case's
+    //  stiffness, i.e. a locked-in stress of stress x Ec/modulus
+    double modulus = 0.0;
+    double stiffnessRatio = 0.0;
     double tolerance = 0.01;    //!< done when every wall is within this
                                 //   relative error of the stress ...
     double forceRatio = 0.05;   //!< ... and mean unbalanced force / mean

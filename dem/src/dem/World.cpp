@@ -1,4 +1,5 @@
 #include "dem/World.hpp"
+#include "dem/models/BondStrength.hpp"
 #include "dem/models/LinearContact.hpp"
 
 #include <algorithm>
@@ -46,23 +47,6 @@ void permute(std::vector<T>& a, const std::vector<std::int32_t>& order)
     a.swap(b);
 }
 
-double drawStrength(Random& rng, double mean, double sd)
-{
-    if (sd <= 0.0)
-    {
-        return mean;
-    }
-    // Truncated normal: redraw non-positive values
-    for (;;)
-    {
-        const double s = mean + sd*rng.normal();
-        if (s > 0.0)
-        {
-            return s;
-        }
-    }
-}
-
 } // namespace
 
 
@@ -88,6 +72,30 @@ World::World
     {
         throw std::invalid_argument("dem::World: bond modulus, kn/ks and lambda must be > 0");
     }
+    if
+    (
+        !(bond_.tensileStrengthStd >= 0) || !(bond_.cohesionStd >= 0)
+     || !(bond_.momentFactor >= 0 && bond_.momentFactor <= 1)
+     || bond_.strengthGroups < 1
+     || !(bond_.groupReduction >= 0 && bond_.groupReduction < 1)
+    )
+    {
+        throw std::invalid_argument
+        (
+            "dem::World: strength std must be >= 0, momentFactor in [0, 1], "
+            "strengthGroups >= 1, groupReduction in [0, 1)"
+        );
+    }
+    // Fails here, not at bonding, on a CoV the Weibull shape cannot give
+    models::StrengthSampler
+    (
+        bond_.tensileStrength, bond_.tensileStrengthStd,
+        bond_.strengthDistribution
+    );
+    models::StrengthSampler
+    (
+        bond_.cohesion, bond_.cohesionStd, bond_.strengthDistribution
+    );
     if (integration_.damping < 0 || integration_.damping >= 1)
     {
         throw std::invalid_argument("dem::World: damping must be in [0, 1)");
@@ -123,6 +131,7 @@ std::int32_t World::addParticle
     p_.fixity.push_back(fixity);
     p_.symmetry.push_back(0);
     p_.id.push_back(nextId_++);
+    radiusRangeValid_ = false;
     valid_ = false;
     sorted_ = false;
     return std::int32_t(p_.size() - 1);
@@ -142,6 +151,7 @@ void World::setRadius(std::int32_t i, double radius)
     const double density = p_.mass[i]/(4.0/3.0*pi*std::pow(p_.radius[i], 3));
     const double mass = 4.0/3.0*pi*radius*radius*radius*density;
     p_.radius[i] = radius;
+    radiusRangeValid_ = false;
     p_.mass[i] = mass;
     p_.invMass[i] = 1.0/mass;
     p_.invInertia[i] = 1.0/(0.4*mass*radius*radius);
@@ -191,6 +201,16 @@ std::size_t World::bondContacts()
 
     std::vector<models::Bond> made;
     const double tanPhi = std::tan(bond_.frictionAngle);
+    const double rMax = *std::max_element(p_.radius.begin(), p_.radius.end());
+    const models::StrengthSampler tensile
+    (
+        bond_.tensileStrength, bond_.tensileStrengthStd,
+        bond_.strengthDistribution
+    );
+    const models::StrengthSampler cohesion
+    (
+        bond_.cohesion, bond_.cohesionStd, bond_.strengthDistribution
+    );
     auto existing = bonds_.begin();
     for (const std::uint64_t key : keys)
     {
@@ -221,8 +241,7 @@ std::size_t World::bondContacts()
             b, p_.radius[i], p_.radius[j], bond_.radiusMultiplier,
             bond_.modulus, bond_.stiffnessRatio
         );
-        b.sigmaC = drawStrength(random_, bond_.tensileStrength, bond_.tensileStrengthStd);
-        b.cohesion = drawStrength(random_, bond_.cohesion, bond_.cohesionStd);
+        drawStrengths(b, tensile, cohesion, rMin, rMax);
         b.tanPhi = tanPhi;
         made.push_back(b);
     }
@@ -269,13 +288,59 @@ bool World::addBond(std::int32_t i, std::int32_t j)
         b, p_.radius[i], p_.radius[j], bond_.radiusMultiplier,
         bond_.modulus, bond_.stiffnessRatio
     );
-    b.sigmaC = drawStrength(random_, bond_.tensileStrength, bond_.tensileStrengthStd);
-    b.cohesion = drawStrength(random_, bond_.cohesion, bond_.cohesionStd);
+    // The radius range of the groups, cached: extractParticles adds every
+    // bond of a sample one by one
+    if (bond_.strengthGroups > 1 && !radiusRangeValid_)
+    {
+        radiusMin_ = *std::min_element(p_.radius.begin(), p_.radius.end());
+        radiusMax_ = *std::max_element(p_.radius.begin(), p_.radius.end());
+        radiusRangeValid_ = true;
+    }
+    const double rMin = radiusMin_, rMax = radiusMax_;
+    drawStrengths
+    (
+        b,
+        models::StrengthSampler
+        (
+            bond_.tensileStrength, bond_.tensileStrengthStd,
+            bond_.strengthDistribution
+        ),
+        models::StrengthSampler
+        (
+            bond_.cohesion, bond_.cohesionStd, bond_.strengthDistribution
+        ),
+        rMin, rMax
+    );
     b.tanPhi = std::tan(bond_.frictionAngle);
     bonds_.insert(it, b);
     ++nBonds_;
     valid_ = false;
     return true;
+}
+
+
+void World::drawStrengths
+(
+    models::Bond& b,
+    const models::StrengthSampler& tensile,
+    const models::StrengthSampler& cohesion,
+    double rMin,
+    double rMax
+)
+{
+    b.sigmaC = tensile.draw(random_);
+    b.cohesion = cohesion.draw(random_);
+    if (bond_.strengthGroups > 1)
+    {
+        const double r = std::min(p_.radius[b.i], p_.radius[b.j]);
+        const double f = models::groupStrengthFactor
+        (
+            models::strengthGroup(r, rMin, rMax, bond_.strengthGroups),
+            bond_.strengthGroups, bond_.groupReduction
+        );
+        b.sigmaC *= f;
+        b.cohesion *= f;
+    }
 }
 
 
@@ -303,6 +368,7 @@ void World::deleteBond(std::size_t b)
 
 std::size_t World::removeParticles(const std::vector<std::int32_t>& indices)
 {
+    radiusRangeValid_ = false;
     const std::size_t n = p_.size();
     std::vector<std::int32_t> newIndex(n, 0);
     for (const std::int32_t i : indices)
@@ -513,6 +579,7 @@ void World::reorder()
         {
             std::swap(c.i, c.j);
             c.fs = -c.fs;
+            c.mr = -c.mr;
         }
     }
     std::sort
@@ -598,6 +665,7 @@ void World::rebuild()
         c.bond = -1;
         c.pad_ = 0;
         c.fs = {0, 0, 0};
+        c.mr = {0, 0, 0};
         if (kb == k)
         {
             c.bond = std::int32_t(b);
@@ -614,6 +682,7 @@ void World::rebuild()
         if (o < no && pairKey(pairs_[o].i, pairs_[o].j) == k)
         {
             c.fs = pairs_[o].fs;
+            c.mr = pairs_[o].mr;
         }
         scratchPairs_.push_back(c);
     }
@@ -716,6 +785,12 @@ void World::computeTimeStep()
         }
         double ti = kn, tj = kn;
         double ri = ks*Ri*Ri, rj = ks*Rj*Rj;
+        if (contact_.rollingFriction > 0)
+        {
+            const double rBar = Ri*Rj/(Ri + Rj);
+            ri += ks*rBar*rBar;
+            rj += ks*rBar*rBar;
+        }
         if (c.bond >= 0)
         {
             const models::Bond& b = bonds_[c.bond];
@@ -817,6 +892,8 @@ void World::computeForces(double dt)
     const double ksRatio = 1.0/contact_.stiffnessRatio;
     const double mu = contact_.friction;
     const bool series = contact_.stiffness == ContactParameters::Stiffness::series;
+    const double beta = bond_.momentFactor;
+    const double muR = contact_.rollingFriction;
 
     for (Pair& c : pairs_)
     {
@@ -827,6 +904,7 @@ void World::computeForces(double dt)
         if (c.bond < 0 && r2 >= cut*cut)
         {
             c.fs = {0, 0, 0};
+            c.mr = {0, 0, 0};
             continue;
         }
         if (r2 <= 0.0)
@@ -854,17 +932,25 @@ void World::computeForces(double dt)
                 ks = kn*ksRatio;
             }
             F = models::linearContactForce(k, kn, ks, mu, dt, c.fs);
+            if (muR > 0.0 && c.bond < 0)
+            {
+                M = models::rollingResistanceMoment
+                (
+                    k, R[i], R[j], kn, ks, muR, (w[j] - w[i])*dt, dt, c.mr
+                );
+            }
         }
         else
         {
             c.fs = {0, 0, 0};
+            c.mr = {0, 0, 0};
         }
 
         if (c.bond >= 0)
         {
             models::Bond& b = bonds_[c.bond];
             models::BreakMode mode;
-            if (models::updateBond(b, k, (w[j] - w[i])*dt, dt, mode))
+            if (models::updateBond(b, k, (w[j] - w[i])*dt, dt, beta, mode))
             {
                 breaks_.push_back
                 (

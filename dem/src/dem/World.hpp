@@ -18,6 +18,7 @@
 #include "dem/Random.hpp"
 #include "dem/Vec3.hpp"
 #include "dem/Wall.hpp"
+#include "dem/models/BondStrength.hpp"
 #include "dem/models/ParallelBond.hpp"
 #include "dem/neighbour/NeighbourSearch.hpp"
 
@@ -64,13 +65,14 @@ struct Particles
     std::size_t size() const { return x.size(); }
 };
 
-//- A contact candidate: shear history and the pair's bond (or -1)
+//- A contact candidate: shear and rolling history and the pair's bond (or -1)
 struct Pair
 {
     std::int32_t i, j;
     std::int32_t bond;
     std::int32_t pad_;
     Vec3 fs;
+    Vec3 mr;    //!< rolling-resistance moment on j [N m] (unbonded contacts)
 };
 
 //- A particle-wall contact candidate
@@ -183,6 +185,16 @@ private:
     friend void io::writeState(const World&, const std::string&);
     friend void io::readState(World&, const std::string&);
 
+    //- sigma_c and c of a new bond, with the group-wise reduction over the
+    //  radius range [rMin, rMax] (unused with one strength group)
+    void drawStrengths
+    (
+        models::Bond& b,
+        const models::StrengthSampler& tensile,
+        const models::StrengthSampler& cohesion,
+        double rMin,
+        double rMax
+    );
     void rebuild();
     void reorder();
     void computeTimeStep();
@@ -224,6 +236,9 @@ private:
     std::size_t nScaled_ = 0;
     bool valid_ = false;
     bool sorted_ = false;
+    // Radius range for addBond's strength groups; not state (recomputed)
+    double radiusMin_ = 0.0, radiusMax_ = 0.0;
+    bool radiusRangeValid_ = false;
     mutable WorldStatistics stats_;
 };
 

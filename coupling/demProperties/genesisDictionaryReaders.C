@@ -70,6 +70,16 @@ dem::InstallParameters Foam::bpm::readInstallParameters
         sampleDict, "installFriction", p.friction, nonNegative,
         "a coefficient >= 0"
     );
+    p.modulus = getCheckedOrDefault
+    (
+        sampleDict, "installModulus", p.modulus, nonNegative,
+        "a contact modulus >= 0 [Pa] (0: the contact modulus)"
+    );
+    p.stiffnessRatio = getCheckedOrDefault
+    (
+        sampleDict, "installStiffnessRatio", p.stiffnessRatio, nonNegative,
+        "a kn/ks ratio >= 0 (0: the contact stiffnessRatio)"
+    );
     p.tolerance = getCheckedOrDefault
     (
         sampleDict, "installTolerance", p.tolerance,
@@ -207,6 +217,29 @@ dem::BoreholeParameters Foam::bpm::readBoreholeParameters
     }
 
     return p;
+}
+
+
+dem::GenesisParameters Foam::bpm::readGenesisParameters
+(
+    const demProperties& props
+)
+{
+    const dictionary& sampleDict = props.subDict("sample");
+
+    dem::GenesisParameters params;
+    params.packing = props.packing();
+    params.contact = props.contact();
+    params.bond = props.bond();
+    params.integration = props.integration();
+    params.wallFriction = props.wallFriction();
+    params.particleKn = props.particleStiffness().normal;
+    params.particleKs = props.particleStiffness().shear;
+    params.seed = std::uint64_t(props.seed());
+    params.install = readInstallParameters(sampleDict);
+    params.floaters = readFloaterParameters(sampleDict);
+    params.borehole = readBoreholeParameters(sampleDict, params.packing);
+    return params;
 }
 
 
