@@ -223,7 +223,8 @@ TEST_CASE("rolling resistance: Mr = kr theta up to mu_r Rbar Fn, then holds",
         {
             // Exact accumulation of the linear spring; the cap is exact
             CHECK(maxErr < 1e-9);
-            CHECK(norm(world.pairs().front().mr) == Approx(mMax).epsilon(1e-12));
+            REQUIRE(world.rollingMoments().size() == world.pairs().size());
+            CHECK(norm(world.rollingMoments().front()) == Approx(mMax).epsilon(1e-12));
         }
         else
         {

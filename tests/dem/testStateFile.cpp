@@ -90,7 +90,10 @@ std::vector<double> snapshot(const World& w)
     for (const Pair& c : w.pairs())
     {
         s.push_back(c.fs.x); s.push_back(c.fs.z);
-        s.push_back(c.mr.x); s.push_back(c.mr.y);
+    }
+    for (const Vec3& mr : w.rollingMoments())
+    {
+        s.push_back(mr.x); s.push_back(mr.y);
     }
     for (const Wall& W : w.walls())
     {
@@ -152,9 +155,9 @@ TEST_CASE("state file: the strength mechanisms' parameters and rolling "
     World b = loadedBox(adjust, 0.2);
     b.run(N);
     std::size_t rolling = 0;
-    for (const Pair& c : b.pairs())
+    for (const Vec3& mr : b.rollingMoments())
     {
-        rolling += norm2(c.mr) > 0;
+        rolling += norm2(mr) > 0;
     }
     REQUIRE(rolling > 0);       // the rolling history is there to save
     const std::string file = tmpName("strength");

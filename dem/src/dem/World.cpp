@@ -435,15 +435,34 @@ std::size_t World::removeParticles(const std::vector<std::int32_t>& indices)
         b.j = newIndex[b.j];
     }
     nBonds_ = bonds_.size();
-    pairs_.erase
-    (
-        std::remove_if
+    if (rolling_.size() == pairs_.size() && !rolling_.empty())
+    {
+        std::size_t kept = 0;
+        for (std::size_t q = 0; q < pairs_.size(); ++q)
+        {
+            if (!gone(pairs_[q].i, pairs_[q].j))
+            {
+                pairs_[kept] = pairs_[q];
+                rolling_[kept] = rolling_[q];
+                ++kept;
+            }
+        }
+        pairs_.resize(kept);
+        rolling_.resize(kept);
+    }
+    else
+    {
+        rolling_.clear();
+        pairs_.erase
         (
-            pairs_.begin(), pairs_.end(),
-            [&](const Pair& c) { return gone(c.i, c.j); }
-        ),
-        pairs_.end()
-    );
+            std::remove_if
+            (
+                pairs_.begin(), pairs_.end(),
+                [&](const Pair& c) { return gone(c.i, c.j); }
+            ),
+            pairs_.end()
+        );
+    }
     for (Pair& c : pairs_)
     {
         c.i = newIndex[c.i];
@@ -571,25 +590,50 @@ void World::reorder()
             return pairKey(a.i, a.j) < pairKey(b.i, b.j);
         }
     );
-    for (Pair& c : pairs_)
+    const bool rolling = !rolling_.empty() && rolling_.size() == pairs_.size();
+    for (std::size_t q = 0; q < pairs_.size(); ++q)
     {
+        Pair& c = pairs_[q];
         c.i = newIndex[c.i];
         c.j = newIndex[c.j];
         if (c.i > c.j)
         {
             std::swap(c.i, c.j);
             c.fs = -c.fs;
-            c.mr = -c.mr;
+            if (rolling)
+            {
+                rolling_[q] = -rolling_[q];
+            }
         }
     }
-    std::sort
-    (
-        pairs_.begin(), pairs_.end(),
-        [](const Pair& a, const Pair& b)
-        {
-            return pairKey(a.i, a.j) < pairKey(b.i, b.j);
-        }
-    );
+    if (rolling)
+    {
+        // Sort pairs and their rolling moments together (keys are unique)
+        std::vector<std::int32_t> byKey(pairs_.size());
+        std::iota(byKey.begin(), byKey.end(), 0);
+        std::sort
+        (
+            byKey.begin(), byKey.end(),
+            [this](std::int32_t a, std::int32_t b)
+            {
+                return pairKey(pairs_[a].i, pairs_[a].j)
+                     < pairKey(pairs_[b].i, pairs_[b].j);
+            }
+        );
+        permute(pairs_, byKey);
+        permute(rolling_, byKey);
+    }
+    else
+    {
+        std::sort
+        (
+            pairs_.begin(), pairs_.end(),
+            [](const Pair& a, const Pair& b)
+            {
+                return pairKey(a.i, a.j) < pairKey(b.i, b.j);
+            }
+        );
+    }
     for (WallPair& c : wallPairs_)
     {
         c.p = newIndex[c.p];
@@ -652,6 +696,12 @@ void World::rebuild()
     // Merge: candidates U bonded pairs, carrying shear history over
     scratchPairs_.clear();
     scratchPairs_.reserve(keys_.size() + bonds_.size()/8 + 16);
+    const bool rolling = contact_.rollingFriction > 0;
+    scratchRolling_.clear();
+    if (rolling)
+    {
+        scratchRolling_.reserve(scratchPairs_.capacity());
+    }
     std::size_t a = 0, b = 0, o = 0;
     const std::size_t nk = keys_.size(), nb = bonds_.size(), no = pairs_.size();
     while (a < nk || b < nb)
@@ -665,7 +715,7 @@ void World::rebuild()
         c.bond = -1;
         c.pad_ = 0;
         c.fs = {0, 0, 0};
-        c.mr = {0, 0, 0};
+        Vec3 mr{0, 0, 0};
         if (kb == k)
         {
             c.bond = std::int32_t(b);
@@ -682,11 +732,19 @@ void World::rebuild()
         if (o < no && pairKey(pairs_[o].i, pairs_[o].j) == k)
         {
             c.fs = pairs_[o].fs;
-            c.mr = pairs_[o].mr;
+            if (o < rolling_.size())
+            {
+                mr = rolling_[o];
+            }
         }
         scratchPairs_.push_back(c);
+        if (rolling)
+        {
+            scratchRolling_.push_back(mr);
+        }
     }
     pairs_.swap(scratchPairs_);
+    rolling_.swap(scratchRolling_);
 
     // Wall candidates, ordered by (particle, wall)
     std::vector<WallPair> wp;
@@ -881,6 +939,20 @@ void World::computeForces(double dt)
     const std::size_t n = p_.size();
     std::fill(p_.f.begin(), p_.f.begin() + n, Vec3{0, 0, 0});
     std::fill(p_.m.begin(), p_.m.begin() + n, Vec3{0, 0, 0});
+    if (contact_.rollingFriction > 0.0 && rolling_.size() == pairs_.size())
+    {
+        pairForces<true>(dt);
+    }
+    else
+    {
+        pairForces<false>(dt);
+    }
+}
+
+
+template<bool Rolling>
+void World::pairForces(double dt)
+{
 
     const Vec3* __restrict x = p_.x.data();
     const Vec3* __restrict v = p_.v.data();
@@ -894,9 +966,14 @@ void World::computeForces(double dt)
     const bool series = contact_.stiffness == ContactParameters::Stiffness::series;
     const double beta = bond_.momentFactor;
     const double muR = contact_.rollingFriction;
+    Vec3* __restrict mr = Rolling ? rolling_.data() : nullptr;
 
-    for (Pair& c : pairs_)
+    Pair* const pairs = pairs_.data();
+    const std::size_t nPairs = pairs_.size();
+
+    for (std::size_t q = 0; q < nPairs; ++q)
     {
+        Pair& c = pairs[q];
         const std::int32_t i = c.i, j = c.j;
         const Vec3 d = x[j] - x[i];
         const double r2 = norm2(d);
@@ -904,7 +981,10 @@ void World::computeForces(double dt)
         if (c.bond < 0 && r2 >= cut*cut)
         {
             c.fs = {0, 0, 0};
-            c.mr = {0, 0, 0};
+            if (Rolling)
+            {
+                mr[q] = {0, 0, 0};
+            }
             continue;
         }
         if (r2 <= 0.0)
@@ -932,18 +1012,21 @@ void World::computeForces(double dt)
                 ks = kn*ksRatio;
             }
             F = models::linearContactForce(k, kn, ks, mu, dt, c.fs);
-            if (muR > 0.0 && c.bond < 0)
+            if (Rolling && c.bond < 0)
             {
                 M = models::rollingResistanceMoment
                 (
-                    k, R[i], R[j], kn, ks, muR, (w[j] - w[i])*dt, dt, c.mr
+                    k, R[i], R[j], kn, ks, muR, (w[j] - w[i])*dt, dt, mr[q]
                 );
             }
         }
         else
         {
             c.fs = {0, 0, 0};
-            c.mr = {0, 0, 0};
+            if (Rolling)
+            {
+                mr[q] = {0, 0, 0};
+            }
         }
 
         if (c.bond >= 0)

@@ -65,14 +65,15 @@ struct Particles
     std::size_t size() const { return x.size(); }
 };
 
-//- A contact candidate: shear and rolling history and the pair's bond (or -1)
+//- A contact candidate: shear history and the pair's bond (or -1). The
+//  rolling-resistance moment, when that is on, is kept apart
+//  (World::rollingMoments) so that the pair stays 40 bytes without it.
 struct Pair
 {
     std::int32_t i, j;
     std::int32_t bond;
     std::int32_t pad_;
     Vec3 fs;
-    Vec3 mr;    //!< rolling-resistance moment on j [N m] (unbonded contacts)
 };
 
 //- A particle-wall contact candidate
@@ -155,6 +156,9 @@ public:
     const std::vector<models::Bond>& bonds() const { return bonds_; }
     std::vector<models::Bond>& bonds() { return bonds_; }
     const std::vector<Pair>& pairs() const { return pairs_; }
+    //- Rolling-resistance moment on j of each pair [N m], row for row with
+    //  pairs(); empty while contact rollingFriction is 0
+    const std::vector<Vec3>& rollingMoments() const { return rolling_; }
     const std::vector<BreakEvent>& breaks() const { return breaks_; }
     const std::vector<SymmetryPlane>& symmetryPlanes() const
     {
@@ -200,6 +204,10 @@ private:
     void computeTimeStep();
     //- Contact and bond forces; increments over dt (0: evaluate only)
     void computeForces(double dt);
+    //- The pair loop; Rolling: rolling resistance on (a compile-time
+    //  switch, so the plain model's loop carries no trace of it)
+    template<bool Rolling>
+    void pairForces(double dt);
     void wallForces(double dt);
     void updateWallMotion();
     void integrate(double dt);
@@ -216,6 +224,8 @@ private:
     std::vector<SymmetryPlane> symmetryPlanes_;
     std::vector<models::Bond> bonds_;   // sorted by (i, j)
     std::vector<Pair> pairs_;           // sorted by (i, j)
+    std::vector<Vec3> rolling_;         // per pair, or empty (no rolling)
+    std::vector<Vec3> scratchRolling_;
     std::vector<WallPair> wallPairs_;
     std::vector<BreakEvent> breaks_;
 

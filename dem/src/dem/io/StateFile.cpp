@@ -365,7 +365,13 @@ void writeState(const World& w, const std::string& path)
                 p.field("j", s, [](const Pair& e) { return e.j; });
                 p.field("bond", s, [](const Pair& e) { return e.bond; });
                 p.field("fs", s, [](const Pair& e) { return e.fs; });
-                p.field("mr", s, [](const Pair& e) { return e.mr; });
+                p.put
+                (
+                    "mr",
+                    w.rolling_.size() == s.size()
+                  ? w.rolling_
+                  : std::vector<Vec3>(s.size(), Vec3{0, 0, 0})
+                );
             }
             {
                 Handle g = makeGroup(ctx, file, "bonds");
@@ -632,7 +638,11 @@ void readState(World& w, const std::string& path)
             {
                 checkIndex("/pairs/bond", bond[k], std::int64_t(n.bonds_.size()));
             }
-            n.pairs_[k] = Pair{i[k], j[k], bond[k], 0, fs[k], mr[k]};
+            n.pairs_[k] = Pair{i[k], j[k], bond[k], 0, fs[k]};
+        }
+        if (n.contact_.rollingFriction > 0)
+        {
+            n.rolling_.assign(mr.begin(), mr.end());
         }
     }
     {
