@@ -101,6 +101,34 @@ Foam::bpm::couplingParticles::couplingParticles(const fvMesh& mesh)
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::bpm::couplingParticles::keepLowestProcessor(labelList& cells)
+{
+    if (!Pstream::parRun())
+    {
+        return;
+    }
+
+    labelList owner(cells.size(), labelMax);
+    forAll(cells, i)
+    {
+        if (cells[i] >= 0)
+        {
+            owner[i] = Pstream::myProcNo();
+        }
+    }
+    Pstream::listCombineGather(owner, minEqOp<label>());
+    Pstream::listCombineScatter(owner);
+
+    forAll(cells, i)
+    {
+        if (owner[i] != Pstream::myProcNo())
+        {
+            cells[i] = -1;
+        }
+    }
+}
+
+
 void Foam::bpm::couplingParticles::update(const dem::Particles& particles)
 {
     const label n = label(particles.size());
@@ -126,27 +154,7 @@ void Foam::bpm::couplingParticles::update(const dem::Particles& particles)
     cellPointWeightsValid_ = false;
     // In parallel a particle on a processor face may be found by two
     // processors: the lowest-numbered one couples it
-    if (Pstream::parRun())
-    {
-        labelList owner(n, labelMax);
-        forAll(cell_, i)
-        {
-            if (cell_[i] >= 0)
-            {
-                owner[i] = Pstream::myProcNo();
-            }
-        }
-        Pstream::listCombineGather(owner, minEqOp<label>());
-        Pstream::listCombineScatter(owner);
-
-        forAll(cell_, i)
-        {
-            if (cell_[i] >= 0 && owner[i] != Pstream::myProcNo())
-            {
-                cell_[i] = -1;
-            }
-        }
-    }
+    keepLowestProcessor(cell_);
 
     lastCell_.clear();
     lastCell_.resize(2*n);

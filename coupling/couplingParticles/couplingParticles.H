@@ -122,6 +122,12 @@ public:
         //  for any other value
         static word interpolationScheme(const dictionary& couplingDict);
 
+        //- In parallel: set to -1 the cells of the points (particles, bond
+        //  centres) that a lower-numbered processor also holds, so that a
+        //  point on a processor face belongs to one processor; serial: a
+        //  no-op
+        static void keepLowestProcessor(labelList& cells);
+
 
     // Constructors
 

@@ -60,36 +60,6 @@ Foam::label Foam::bpm::demOutput::findCell(const point& p) const
 }
 
 
-void Foam::bpm::demOutput::keepLowestProcessor(labelList& cells)
-{
-    if (!Pstream::parRun())
-    {
-        return;
-    }
-
-    // A centre on a processor face may be found on both sides: the
-    // lowest-numbered processor keeps it (as couplingParticles does)
-    labelList owner(cells.size(), labelMax);
-    forAll(cells, k)
-    {
-        if (cells[k] >= 0)
-        {
-            owner[k] = Pstream::myProcNo();
-        }
-    }
-    Pstream::listCombineGather(owner, minEqOp<label>());
-    Pstream::listCombineScatter(owner);
-
-    forAll(cells, k)
-    {
-        if (owner[k] != Pstream::myProcNo())
-        {
-            cells[k] = -1;
-        }
-    }
-}
-
-
 void Foam::bpm::demOutput::readPreviousBreaks(const dem::World& world)
 {
     const auto& events = world.breaks();
@@ -99,7 +69,7 @@ void Foam::bpm::demOutput::readPreviousBreaks(const dem::World& world)
     {
         cells[k] = findCell(toFoam(events[k].centre));
     }
-    keepLowestProcessor(cells);
+    couplingParticles::keepLowestProcessor(cells);
     breakCell_.append(cells);
     breakPressure_.setSize(cells.size(), Zero);
 
@@ -338,7 +308,7 @@ void Foam::bpm::demOutput::collectBreaks(const dem::World& world)
     {
         cells[k] = findCell(toFoam(events[n0 + k].centre));
     }
-    keepLowestProcessor(cells);
+    couplingParticles::keepLowestProcessor(cells);
     breakCell_.append(cells);
 
     scalarField pNew(nNew, Zero);

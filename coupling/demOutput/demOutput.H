@@ -111,10 +111,6 @@ class demOutput
         //- The cell of point p, -1 outside this processor's mesh
         label findCell(const point& p) const;
 
-        //- In parallel: -1 for the centres another, lower-numbered
-        //  processor also holds (each break belongs to one processor)
-        static void keepLowestProcessor(labelList& cells);
-
         //- Read the pressures of the breaks recorded before a restart
         void readPreviousBreaks(const dem::World& world);
 
