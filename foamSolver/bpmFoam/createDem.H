@@ -112,19 +112,7 @@ if (demFromSample)
     Info<< "    " << nParticles << " particles, " << label(demWorld.nBonds())
         << " bonds, " << scalar(2*demWorld.nBonds())/max(nParticles, 1)
         << " bonds per particle, coordination number "
-        << scalar(2*demWorld.nContacts())/max(nParticles, 1) << nl
-        << "    DEM time step " << demWorld.timeStep() << " s ("
-        << runTime.deltaTValue()/demWorld.timeStep()
-        << " DEM steps per time step)" << nl << endl;
-
-    if (demWorld.timeStep() > runTime.deltaTValue())
-    {
-        WarningInFunction
-            << "deltaT " << runTime.deltaTValue()
-            << " s is below the DEM time step " << demWorld.timeStep()
-            << " s: the DEM runs one step per time step at most and lags"
-            << endl;
-    }
+        << scalar(2*demWorld.nContacts())/max(nParticles, 1) << nl;
 }
 else if (demRestart)
 {
@@ -159,7 +147,7 @@ else if (demRestart)
              ? demProperties.stages().name(demProperties.stages().current())
              : word("none")
            )
-        << ", DEM time step " << demWorld.timeStep() << " s" << nl << endl;
+        << nl;
 }
 else
 {
@@ -211,20 +199,21 @@ else
 
         // The time step follows the bond stiffnesses
         demWorld.initialise();
-
-        Info<< "    DEM time step " << demWorld.timeStep() << " s ("
-            << runTime.deltaTValue()/demWorld.timeStep()
-            << " DEM steps per time step)" << nl << endl;
-
-        if (demWorld.timeStep() > runTime.deltaTValue())
-        {
-            WarningInFunction
-                << "deltaT " << runTime.deltaTValue()
-                << " s is below the DEM time step " << demWorld.timeStep()
-                << " s: the DEM runs one step per time step at most and lags"
-                << endl;
-        }
     }
+}
+
+// The DEM time step against the fluid's, however the DEM started
+Info<< "    DEM time step " << demWorld.timeStep() << " s ("
+    << runTime.deltaTValue()/demWorld.timeStep()
+    << " DEM steps per time step)" << nl << endl;
+
+if (demWorld.timeStep() > runTime.deltaTValue())
+{
+    WarningInFunction
+        << "deltaT " << runTime.deltaTValue()
+        << " s is below the DEM time step " << demWorld.timeStep()
+        << " s: the DEM runs one step per time step at most and lags"
+        << endl;
 }
 
 bpm::wallsTable demWallsTable(runTime, bpm::boxWallNames());
