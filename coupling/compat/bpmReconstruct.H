@@ -4,15 +4,16 @@
 License
     This file is part of bpmFoam, distributed under GPL-3.0-or-later.
 
-Function
-    Foam::bpm::reconstruct
+Class
+    Foam::bpm::cellReconstruction
 
 Description
     The cell vector of a face flux field, as fvc::reconstruct:
         U_c = inv(sum_f Sf Sf/|Sf|) & sum_f Sf/|Sf| phi_f
-    with the tensor inverted cell by cell from named (non-tmp) fields; in
-    the empty directions of 2D and 1D meshes (mesh.solutionD()) the
-    component is 0.
+    The inverse of the geometric tensor is computed once per (static) mesh,
+    cell by cell, at construction; each call only sums the flux. In the
+    empty directions of 2D and 1D meshes (mesh.solutionD()) the component
+    is 0.
 
     Why not fvc::reconstruct: with Debian's v1912 libraries it gave wrong
     cell values on the non-orthogonal O-grid of the boreholeInjection
@@ -24,6 +25,12 @@ Description
     re-use in inv(tmp<volTensorField>) rather than at the formula; the root
     cause was not found. On the uniform hex meshes of the other cases both
     agree.
+
+Usage
+    \verbatim
+    const bpm::cellReconstruction cellReconstruct(mesh);
+    U = HbyA + rAU*cellReconstruct((phiForces - pEqn.flux()/nf)/rAUf);
+    \endverbatim
 
 \*---------------------------------------------------------------------------*/
 
@@ -40,70 +47,104 @@ namespace Foam
 namespace bpm
 {
 
-inline tmp<volVectorField> reconstruct(const surfaceScalarField& ssf)
+/*---------------------------------------------------------------------------*\
+                     Class cellReconstruction Declaration
+\*---------------------------------------------------------------------------*/
+
+class cellReconstruction
 {
-    const fvMesh& mesh = ssf.mesh();
+    // Private Data
 
-    const surfaceVectorField SfHat(mesh.Sf()/mesh.magSf());
-    const volTensorField T(fvc::surfaceSum(SfHat*mesh.Sf()));
-    const volVectorField b(fvc::surfaceSum(SfHat*ssf));
+        const fvMesh& mesh_;
 
-    tmp<volVectorField> tresult
-    (
-        new volVectorField
-        (
-            IOobject
-            (
-                "reconstruct(" + ssf.name() + ')',
-                ssf.instance(),
-                mesh,
-                IOobject::NO_READ,
-                IOobject::NO_WRITE,
-                false
-            ),
-            mesh,
-            dimensioned<vector>(b.dimensions()/T.dimensions(), Zero),
-            extrapolatedCalculatedFvPatchField<vector>::typeName
-        )
-    );
-    volVectorField& result = tresult.ref();
+        //- Unit face normals
+        const surfaceVectorField SfHat_;
 
-    // Empty directions (2D and 1D cases) have no faces: their diagonal
-    // entry is 0; invert with 1 there and leave that component 0
-    const Vector<label>& solutionD = mesh.solutionD();
-    tensor emptyDiag(Zero);
-    for (direction d = 0; d < vector::nComponents; ++d)
-    {
-        if (solutionD[d] < 0)
+        //- Per cell inv(sum_f Sf Sf/|Sf|), 0 in the empty directions
+        tensorField invT_;
+
+
+public:
+
+    // Constructors
+
+        //- The inverse tensors of a static mesh
+        explicit cellReconstruction(const fvMesh& mesh)
+        :
+            mesh_(mesh),
+            SfHat_(mesh.Sf()/mesh.magSf()),
+            invT_(mesh.nCells())
         {
-            emptyDiag(d, d) = 1;
-        }
-    }
+            const volTensorField T(fvc::surfaceSum(SfHat_*mesh.Sf()));
 
-    forAll(result, celli)
-    {
-        vector r(inv(T[celli] + emptyDiag) & b[celli]);
-        for (direction d = 0; d < vector::nComponents; ++d)
-        {
-            if (solutionD[d] < 0)
+            // Empty directions have no faces: their row and column of T
+            // are 0; invert with 1 on the diagonal there, then zero it
+            const Vector<label>& solutionD = mesh.solutionD();
+            tensor emptyDiag(Zero);
+            for (direction d = 0; d < vector::nComponents; ++d)
             {
-                r[d] = 0;
+                if (solutionD[d] < 0)
+                {
+                    emptyDiag(d, d) = 1;
+                }
+            }
+
+            forAll(invT_, celli)
+            {
+                invT_[celli] = inv(T[celli] + emptyDiag) - emptyDiag;
             }
         }
-        result[celli] = r;
-    }
-    result.correctBoundaryConditions();
-
-    return tresult;
-}
 
 
-inline tmp<volVectorField> reconstruct(const tmp<surfaceScalarField>& tssf)
-{
-    tmp<volVectorField> tresult(reconstruct(tssf()));
-    tssf.clear();
-    return tresult;
-}
+    // Member Operators
+
+        //- The cell vectors of the flux ssf
+        tmp<volVectorField> operator()(const surfaceScalarField& ssf) const
+        {
+            const volVectorField b(fvc::surfaceSum(SfHat_*ssf));
+
+            tmp<volVectorField> tresult
+            (
+                new volVectorField
+                (
+                    IOobject
+                    (
+                        "reconstruct(" + ssf.name() + ')',
+                        ssf.instance(),
+                        mesh_,
+                        IOobject::NO_READ,
+                        IOobject::NO_WRITE,
+                        false
+                    ),
+                    mesh_,
+                    dimensioned<vector>(b.dimensions()/dimArea, Zero),
+                    extrapolatedCalculatedFvPatchField<vector>::typeName
+                )
+            );
+            volVectorField& result = tresult.ref();
+
+            forAll(result, celli)
+            {
+                result[celli] = invT_[celli] & b[celli];
+            }
+            result.correctBoundaryConditions();
+
+            return tresult;
+        }
+
+        tmp<volVectorField> operator()
+        (
+            const tmp<surfaceScalarField>& tssf
+        ) const
+        {
+            tmp<volVectorField> tresult(operator()(tssf()));
+            tssf.clear();
+            return tresult;
+        }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 } // End namespace bpm
 } // End namespace Foam

@@ -31,7 +31,7 @@ if (pimple.momentumPredictor())
     (
         UEqn
      ==
-        bpm::reconstruct
+        cellReconstruct
         (
             phiForces/rAUf - nf*fvc::snGrad(p)*mesh.magSf()/rho
         )

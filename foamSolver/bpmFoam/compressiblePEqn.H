@@ -60,7 +60,7 @@
             p.relax();
 
             U = HbyA
-              + rAU*bpm::reconstruct((phiForces + pEqn.flux()/nRf)/rAUf);
+              + rAU*cellReconstruct((phiForces + pEqn.flux()/nRf)/rAUf);
             U.correctBoundaryConditions();
 
             // Discrete mass balance of this corrector (the r_f it used)

@@ -128,6 +128,10 @@ volScalarField rhoField
 // A compressible fluid's storage term fixes the pressure level: no
 // reference cell. The old-time p is kept from the first step on (the
 // storage term's ddt(n, p))
+// Cell vectors of face fluxes (U from the corrected flux): the mesh's
+// inverse geometric tensors, once (bpm::cellReconstruction)
+const bpm::cellReconstruction cellReconstruct(mesh);
+
 label pRefCell = 0;
 scalar pRefValue = 0.0;
 if (fluid.compressible())

@@ -52,7 +52,7 @@ else
             p.relax();
 
             U = HbyA
-              + rAU*bpm::reconstruct((phiForces - pEqn.flux()/nf)/rAUf);
+              + rAU*cellReconstruct((phiForces - pEqn.flux()/nf)/rAUf);
             U.correctBoundaryConditions();
         }
     }
