@@ -86,8 +86,8 @@ void Foam::bpm::injectionTable::writeFileHeader()
 
 Foam::bpm::injectionTable::injectionTable
 (
-    const dictionary& couplingDict,
-    const fvMesh& mesh
+    const fvMesh& mesh,
+    const label patchi
 )
 :
     bpmCompat::writeFile
@@ -95,12 +95,22 @@ Foam::bpm::injectionTable::injectionTable
         mesh.time(),
         "injection",
         "breaks",
-        tableOptions(injectionPatch(couplingDict, mesh) >= 0)
+        tableOptions(patchi >= 0)
     ),
-    patchi_(injectionPatch(couplingDict, mesh))
+    patchi_(patchi)
 {
     writeFileHeader();
 }
+
+
+Foam::bpm::injectionTable::injectionTable
+(
+    const dictionary& couplingDict,
+    const fvMesh& mesh
+)
+:
+    injectionTable(mesh, injectionPatch(couplingDict, mesh))
+{}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //

@@ -67,6 +67,9 @@ class injectionTable
 
         void writeFileHeader();
 
+        //- For a patch index (-1: off)
+        injectionTable(const fvMesh& mesh, const label patchi);
+
 
 public:
 
