@@ -85,6 +85,17 @@ Box sampleBox(const World& w)
     return b;
 }
 
+
+//- The cross-section of a prism loaded along z (uniaxial compression,
+//  direct tension): its widths in x and y and their product
+void setPrismSection(LabTestResult& r, const Box& box)
+{
+    r.width[0] = box.hi.x - box.lo.x;
+    r.width[1] = box.hi.y - box.lo.y;
+    r.area = r.width[0]*r.width[1];
+}
+
+
 //- 1 for particles with an intact bond
 std::vector<char> bondedParticles(const World& w)
 {
@@ -713,9 +724,7 @@ LabTestResult uniaxialCompression
 
     World w(sample);
     const Box box = sampleBox(w);
-    r.width[0] = box.hi.x - box.lo.x;
-    r.width[1] = box.hi.y - box.lo.y;
-    r.area = r.width[0]*r.width[1];
+    setPrismSection(r, box);
     applyIntegration(w, p);
     int bottom = 4;
     if (box.walls)
@@ -779,9 +788,7 @@ LabTestResult directTension
 
     World w(sample);
     const Box box = sampleBox(w);
-    r.width[0] = box.hi.x - box.lo.x;
-    r.width[1] = box.hi.y - box.lo.y;
-    r.area = r.width[0]*r.width[1];
+    setPrismSection(r, box);
     w.walls().clear();
     applyIntegration(w, p);
     release(w, p, r);
