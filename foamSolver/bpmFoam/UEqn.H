@@ -25,7 +25,15 @@ surfaceScalarField rAUf("rAUf", fvc::interpolate(rAU));
 // Face flux of rAU n g
 surfaceScalarField phiForces("phiForces", nf*rAUf*(g & mesh.Sf()));
 
-if (pimple.momentumPredictor())
+// A permeability model's tensor resistance: 1/A as a tensor
+// (permeableUEqn.H); without one, the scalar-drag equations below
+tmp<volTensorField> trTU;
+
+if (permeability->active())
+{
+    #include "permeableUEqn.H"
+}
+else if (pimple.momentumPredictor())
 {
     solve
     (

@@ -74,6 +74,8 @@ Usage
 #include "couplingParticles.H"
 #include "voidFractionModel.H"
 #include "forceModel.H"
+#include "permeabilityModel.H"
+#include "bondNetwork.H"
 #include "momentumExchange.H"
 #include "demOutput.H"
 #include "injectionTable.H"

@@ -23,6 +23,16 @@
     nf = fvc::interpolate(n);
     nPhi = nf*phi;
 
+    // The cells' permeability from the bonds (intact and broken) and n
+    if (permeability->active())
+    {
+        bondNetwork.update(demWorld);
+        permeability->update
+        (
+            couplingParticles, bondNetwork, n, U, rhoField, muField
+        );
+    }
+
     const auto t2 = clock::now();
 
     particleForce.setSize(couplingParticles.size());
@@ -36,6 +46,12 @@
         (
             couplingParticles, particleForce, particleBeta
         );
+    }
+
+    // The permeability's drag: its reaction on the particles
+    if (permeability->active())
+    {
+        permeability->addForce(couplingParticles, n, U, particleForce);
     }
 
     exchange.update

@@ -6,6 +6,9 @@ bpm::couplingParticles couplingParticles(mesh);
 
 bpm::momentumExchange exchange(mesh);
 
+// The bonds as the permeability model sees them (intact, broken)
+bpm::bondNetwork bondNetwork;
+
 // Per-particle fluid force [N] and drag coefficient [kg/s]
 vectorField particleForce;
 scalarField particleBeta;

@@ -35,6 +35,7 @@ Info<< "    fluid " << (couplingProperties.fluid() ? "on" : "off")
 autoPtr<bpm::fluidProperties> fluidPtr;
 autoPtr<bpm::voidFractionModel> voidFraction;
 PtrList<bpm::forceModel> forceModels;
+autoPtr<bpm::permeabilityModel> permeability;
 
 if (couplingProperties.fluid())
 {
@@ -53,6 +54,9 @@ if (couplingProperties.fluid())
         bpm::forceModel::NewList(couplingProperties, mesh, fluidPtr())
     );
     forceModels.transfer(models);
+
+    // The cell permeability (rock, broken bonds; default none)
+    permeability = bpm::permeabilityModel::New(couplingProperties, mesh);
 
     // The fluid's initial fields must be there
     for (const word& fieldName : {"p", "U"})

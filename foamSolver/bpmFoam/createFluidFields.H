@@ -125,6 +125,23 @@ volScalarField rhoField
     rho*(1 + fluid.compressibility()*(p - fluid.p0()))
 );
 
+// The dynamic viscosity of each cell [Pa s] (the permeability model's
+// n^2 mu/k)
+volScalarField muField
+(
+    IOobject
+    (
+        "mu",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    mesh,
+    fluid.mu(),
+    zeroGradientFvPatchScalarField::typeName
+);
+
 // A compressible fluid's storage term fixes the pressure level: no
 // reference cell. The old-time p is kept from the first step on (the
 // storage term's ddt(n, p))

@@ -6,7 +6,11 @@
 // A weakly compressible fluid (c_f > 0) solves the mass balance with its
 // storage term instead: compressiblePEqn.H. With c_f = 0 (the default) the
 // incompressible block below runs unchanged.
-if (fluid.compressible())
+if (permeability->active())
+{
+    #include "permeablePEqn.H"
+}
+else if (fluid.compressible())
 {
     #include "compressiblePEqn.H"
 }

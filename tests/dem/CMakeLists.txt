@@ -13,6 +13,7 @@ add_executable(demTests
     testMicrocracks.cpp
     testLabTest.cpp
     testCorrelations.cpp
+    testRockPermeability.cpp
 )
 target_include_directories(demTests PRIVATE ${CATCH2_INCLUDE_DIR})
 # The drag laws: pure headers of the coupling layer, tested without OpenFOAM
@@ -22,3 +23,8 @@ target_link_libraries(demTests PRIVATE dem)
 
 add_test(NAME demUnit COMMAND demTests "[unit]")
 add_test(NAME demPhysics COMMAND demTests "[physics]")
+
+# A bonded lattice with a planar crack of known aperture, for the
+# parallel-plate flow test (tests/cases/parallelPlate)
+add_executable(latticeCrackSample latticeCrackSample.cpp)
+target_link_libraries(latticeCrackSample PRIVATE dem)

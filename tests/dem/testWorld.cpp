@@ -297,3 +297,32 @@ TEST_CASE("removing particles keeps the rest, their bonds and history",
     world.run(50);
     CHECK(world.particles().size() == n0 - drop.size());
 }
+
+
+TEST_CASE("breakBond records a break event like a step's", "[unit]")
+{
+    BondParameters bp;
+    bp.gapTolerance = 2e-5;
+    World world(ContactParameters{}, bp, IntegrationParameters{});
+    // Two spheres 10 um apart: the event's centre is halfway across the gap
+    world.addParticle({0, 0, 0}, 1e-3, 2600);
+    world.addParticle({2.01e-3, 0, 0}, 1e-3, 2600);
+    REQUIRE(world.bondContacts() == 1);
+    world.setEventPressure(3e6);
+
+    world.breakBond(0, models::BreakMode::tension);
+
+    CHECK(world.nBonds() == 0);
+    REQUIRE(world.breaks().size() == 1);
+    const BreakEvent& e = world.breaks()[0];
+    CHECK(e.centre.x == Approx(1.005e-3).epsilon(1e-12));
+    CHECK(e.normal.x == Approx(1.0).epsilon(1e-15));
+    CHECK(e.idA == world.particles().id[0]);
+    CHECK(e.idB == world.particles().id[1]);
+    CHECK(e.mode == models::BreakMode::tension);
+    CHECK(e.pressure == 3e6);
+
+    // A broken bond is not broken again
+    world.breakBond(0, models::BreakMode::shear);
+    CHECK(world.breaks().size() == 1);
+}

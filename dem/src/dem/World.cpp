@@ -344,6 +344,31 @@ void World::drawStrengths
 }
 
 
+void World::breakBond(std::size_t b, models::BreakMode mode)
+{
+    const models::Bond& bond = bonds_.at(b);
+    if (!bond.alive)
+    {
+        return;
+    }
+    const std::int32_t i = bond.i, j = bond.j;
+    const Vec3 d = p_.x[j] - p_.x[i];
+    const double dist = norm(d);
+    const Vec3 n = (1.0/dist)*d;
+    // The contact point: halfway across the gap (or the overlap)
+    const double arm = p_.radius[i] + 0.5*(dist - p_.radius[i] - p_.radius[j]);
+    breaks_.push_back
+    (
+        BreakEvent
+        {
+            time_, p_.x[i] + arm*n, n, mode, p_.id[i], p_.id[j],
+            eventPressure_
+        }
+    );
+    deleteBond(b);
+}
+
+
 void World::deleteBond(std::size_t b)
 {
     models::Bond& bond = bonds_.at(b);

@@ -131,6 +131,11 @@ public:
     //- Remove a bond without recording a break (microcracks, SPEC 4)
     void deleteBond(std::size_t b);
 
+    //- Break a bond as a step would (a break event at the present time,
+    //  with the event pressure, centre at the contact point): for tests and
+    //  for cracks made on purpose (e.g. a planar crack of known aperture)
+    void breakBond(std::size_t b, models::BreakMode mode);
+
     //- Remove particles (current indices), with their bonds (no break
     //  events) and contacts; the rest keep their order, ids, contact
     //  history and bond loads. Returns the number removed.

@@ -1,0 +1,81 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+Class
+    Foam::bpm::bondNetwork
+
+Description
+    The coupling layer's view of the DEM's bonds: the particle pairs of the
+    intact bonds and of the broken bonds (the break events), as indices in
+    the particle order of the last couplingParticles::update (libdem's
+    present order). Bonds deleted for natural microcracks (SPEC 4) are in
+    neither list: they are sealed and do not conduct (the paper, 2.5).
+
+    A broken bond whose particle has been removed is dropped.
+
+SourceFiles
+    bondNetwork.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef bpmBondNetwork_H
+#define bpmBondNetwork_H
+
+#include "labelPair.H"
+#include "List.H"
+
+#include "dem/World.hpp"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace bpm
+{
+
+/*---------------------------------------------------------------------------*\
+                         Class bondNetwork Declaration
+\*---------------------------------------------------------------------------*/
+
+class bondNetwork
+{
+    // Private Data
+
+        //- Particle pairs of the intact bonds
+        List<labelPair> intact_;
+
+        //- Particle pairs of the broken bonds
+        List<labelPair> broken_;
+
+
+public:
+
+    // Constructors
+
+        //- Empty
+        bondNetwork() = default;
+
+
+    // Member Functions
+
+        //- Copy the bond pairs of world
+        void update(const dem::World& world);
+
+        const List<labelPair>& intact() const { return intact_; }
+        const List<labelPair>& broken() const { return broken_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace bpm
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

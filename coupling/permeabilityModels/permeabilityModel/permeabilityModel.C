@@ -1,0 +1,141 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+\*---------------------------------------------------------------------------*/
+
+#include "permeabilityModel.H"
+#include "zeroGradientFvPatchFields.H"
+
+// * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace bpm
+{
+    defineTypeNameAndDebug(permeabilityModel, 0);
+    defineRunTimeSelectionTable(permeabilityModel, dictionary);
+}
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::bpm::permeabilityModel::permeabilityModel
+(
+    const dictionary& coeffs,
+    const fvMesh& mesh
+)
+:
+    coeffs_(coeffs),
+    mesh_(mesh),
+    K_
+    (
+        IOobject
+        (
+            "Kperm",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedSymmTensor(dimDensity/dimTime, Zero),
+        zeroGradientFvPatchSymmTensorField::typeName
+    ),
+    k_
+    (
+        IOobject
+        (
+            "kPerm",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedSymmTensor(dimArea, Zero),
+        zeroGradientFvPatchSymmTensorField::typeName
+    ),
+    Us_
+    (
+        IOobject
+        (
+            "UsPerm",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedVector(dimVelocity, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    )
+{}
+
+
+// * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
+
+Foam::scalar Foam::bpm::permeabilityModel::readNonNegative
+(
+    const word& keyword,
+    const bool positive,
+    const scalar* defaultValue
+) const
+{
+    if (!coeffs_.found(keyword) && defaultValue)
+    {
+        return *defaultValue;
+    }
+    if (!coeffs_.found(keyword))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry '" << keyword << "' is missing in " << coeffs_.name()
+            << nl << exit(FatalIOError);
+    }
+    const scalar value = coeffs_.get<scalar>(keyword);
+    if (!std::isfinite(value) || value < 0 || (positive && value == 0))
+    {
+        FatalIOErrorInFunction(coeffs_)
+            << "Entry '" << keyword << "' in " << coeffs_.name() << " is "
+            << value << "; expected a finite value "
+            << (positive ? "> 0" : ">= 0") << nl
+            << exit(FatalIOError);
+    }
+    return value;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::bpm::permeabilityModel::addForce
+(
+    const couplingParticles& particles,
+    const volScalarField& n,
+    const volVectorField& U,
+    vectorField& force
+) const
+{
+    const labelList& cell = particles.cell();
+    const scalarField& V = particles.V();
+
+    forAll(cell, i)
+    {
+        const label c = cell[i];
+        if (c < 0)
+        {
+            continue;
+        }
+        const scalar solid = 1 - n[c];
+        if (solid <= SMALL)
+        {
+            continue;
+        }
+        force[i] += V[i]/solid*(K_[c] & (U[c] - Us_[c]));
+    }
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,195 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+Namespace
+    Foam::bpm::permeabilityModels
+
+Class
+    Foam::bpm::permeabilityModel
+
+Description
+    Base class of the cell permeability models (SPEC 5b): each sets, at every
+    exchange, the resistance tensor K of each cell [kg/(m^3 s)], the drag
+    per unit cell volume K (u - u_s) between the fluid (interstitial
+    velocity u) and the cell's solid (volume-mean particle velocity u_s),
+    and the permeability tensor k = n^2 mu K^-1 [m^2] it stands for.
+
+    The fluid takes -K (u - u_s) implicitly as a tensor (bpmFoam's
+    permeableUEqn.H, permeablePEqn.H: porousSimpleFoam's implicit porosity
+    in the porosity-weighted equations); each particle i of a cell gets its
+    volume share of the reaction,
+
+        F_i = V_i/(1 - n) K (u - u_s),
+
+    so that in steady flow the drag plus the pressure-gradient force on a
+    particle is Eq 12, -V_i grad p/(1 - n), whatever k. The drag acts
+    against the cell's mean particle velocity, not each particle's own:
+    with the K of a tight rock (n^2 mu/k_m ~ 1e15 kg/(m^3 s)) a particle's
+    vibration would otherwise become a force far above its bonds'.
+
+    With a model other than none, list only the non-drag force models in
+    forceModels (pressureGradient): the model is the drag.
+
+Usage
+    constant/couplingProperties:
+    \verbatim
+    permeabilityModel   bondedRock;     // default none
+    bondedRockCoeffs    { permeability 1e-19; residualAperture 1e-6; }
+    \endverbatim
+
+    Models: bondedRock, none.
+
+SourceFiles
+    permeabilityModel.C
+    permeabilityModelNew.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef bpmPermeabilityModel_H
+#define bpmPermeabilityModel_H
+
+#include "fvMesh.H"
+#include "volFields.H"
+#include "dictionary.H"
+#include "runTimeSelectionTables.H"
+#include "autoPtr.H"
+
+#include "couplingParticles.H"
+#include "bondNetwork.H"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace bpm
+{
+
+/*---------------------------------------------------------------------------*\
+                      Class permeabilityModel Declaration
+\*---------------------------------------------------------------------------*/
+
+class permeabilityModel
+{
+protected:
+
+    // Protected Data
+
+        //- The <model>Coeffs sub-dictionary (empty if absent)
+        const dictionary coeffs_;
+
+        const fvMesh& mesh_;
+
+        //- Resistance tensor K [kg/(m^3 s)]
+        volSymmTensorField K_;
+
+        //- Permeability tensor k = n^2 mu K^-1 of the cells with solid
+        //  [m^2] (zero where there is none); written for paraFoam
+        volSymmTensorField k_;
+
+        //- Volume-mean particle velocity of each cell [m/s]
+        volVectorField Us_;
+
+
+    // Protected Member Functions
+
+        //- A non-negative scalar of coeffs (required, or default if
+        //  given); FatalIOError naming the file and keyword otherwise
+        scalar readNonNegative
+        (
+            const word& keyword,
+            const bool positive,
+            const scalar* defaultValue = nullptr
+        ) const;
+
+
+public:
+
+    //- Runtime type information
+    TypeName("permeabilityModel");
+
+
+    // Declare run-time constructor selection table
+
+        declareRunTimeSelectionTable
+        (
+            autoPtr,
+            permeabilityModel,
+            dictionary,
+            (
+                const dictionary& coeffs,
+                const fvMesh& mesh
+            ),
+            (coeffs, mesh)
+        );
+
+
+    // Constructors
+
+        permeabilityModel(const dictionary& coeffs, const fvMesh& mesh);
+
+        //- No copy construct
+        permeabilityModel(const permeabilityModel&) = delete;
+
+
+    // Selectors
+
+        //- The model of the keyword permeabilityModel of couplingDict
+        //  (default none), with its <model>Coeffs
+        static autoPtr<permeabilityModel> New
+        (
+            const dictionary& couplingDict,
+            const fvMesh& mesh
+        );
+
+
+    //- Destructor
+    virtual ~permeabilityModel() = default;
+
+
+    // Member Functions
+
+        //- Whether the model adds a resistance (none: false, and the
+        //  solver runs its scalar-drag equations unchanged)
+        virtual bool active() const { return true; }
+
+        //- Set K, k and Us from the particles (located), the bonds, and
+        //  the fluid's n, U, rho and mu
+        virtual void update
+        (
+            const couplingParticles& particles,
+            const bondNetwork& bonds,
+            const volScalarField& n,
+            const volVectorField& U,
+            const volScalarField& rho,
+            const volScalarField& mu
+        ) = 0;
+
+        //- Add F_i = V_i/(1 - n) K (U - Us) of its cell to each particle
+        //  inside the mesh [N]
+        void addForce
+        (
+            const couplingParticles& particles,
+            const volScalarField& n,
+            const volVectorField& U,
+            vectorField& force
+        ) const;
+
+        const volSymmTensorField& K() const { return K_; }
+        const volSymmTensorField& k() const { return k_; }
+        const volVectorField& Us() const { return Us_; }
+};
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+} // End namespace bpm
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //

@@ -1,0 +1,50 @@
+// Momentum with a permeability model's tensor resistance K (SPEC 5b),
+// included by UEqn.H: as OpenFOAM's porousSimpleFoam with implicit
+// porosity, the resistance is kept out of the matrix and its diagonal is
+// taken as the tensor
+//     AU = A I + K/rho,     rTU = AU^-1,
+// so that U = rTU & (H + K Us/rho + n g - n grad(p)/rho): implicit in K
+// at any size (a tight rock's K/rho ~ 1e12 1/s against 1/dt ~ 1e4). The
+// scalar drag of the force models (Ksl) stays in UEqn.
+//
+// Differences from the scalar-drag path, written down: the pressure and
+// body forces enter as cell gradients (not as face fluxes: a hydrostatic
+// state is kept to discretisation error, not exactly), no ddtCorr, and
+// constrainPressure is not applied (fixedFluxPressure patches are not
+// supported with a permeability model; use zeroGradient or fixedValue).
+{
+    const volSymmTensorField& Kperm = permeability->K();
+    const scalarField A(UEqn.A());
+
+    trTU = tmp<volTensorField>::New
+    (
+        IOobject
+        (
+            "rTU",
+            runTime.timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedTensor(dimTime, Zero),
+        zeroGradientFvPatchTensorField::typeName
+    );
+    volTensorField& rTU = trTU.ref();
+
+    forAll(A, celli)
+    {
+        rTU[celli] = inv(A[celli]*tensor::I + tensor(Kperm[celli])/rho.value());
+    }
+    rTU.correctBoundaryConditions();
+
+    if (pimple.momentumPredictor())
+    {
+        U = rTU
+          & (
+                UEqn.H() + (Kperm & permeability->Us())/rho
+              + n*g - n*fvc::grad(p)/rho
+            );
+        U.correctBoundaryConditions();
+    }
+}
