@@ -13,9 +13,11 @@ add_executable(demTests
     testMicrocracks.cpp
     testLabTest.cpp
     testCorrelations.cpp
+    testFluidProperties.cpp
 )
 target_include_directories(demTests PRIVATE ${CATCH2_INCLUDE_DIR})
-# The drag laws: pure headers of the coupling layer, tested without OpenFOAM
+# The drag laws and fluid properties: pure headers of the coupling layer,
+# tested without OpenFOAM
 target_include_directories(demTests PRIVATE
     ${CMAKE_CURRENT_SOURCE_DIR}/../../coupling/correlations)
 target_link_libraries(demTests PRIVATE dem)
