@@ -98,8 +98,8 @@ inline double viscosity(double T, double rho)
 {
     if
     (
-        !(T >= fenghour::Tmin && T <= fenghour::Tmax)
-     || !(rho >= 0.0 && std::isfinite(rho))
+        !(std::isfinite(T) && T >= fenghour::Tmin && T <= fenghour::Tmax)
+     || !(std::isfinite(rho) && rho >= 0.0)
     )
     {
         throw std::domain_error

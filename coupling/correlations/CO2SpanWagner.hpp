@@ -674,7 +674,7 @@ inline DensityResult solveDensity(double T, double p)
             const double dL = ancillaryLiquidDensity(T)/rhoc;
             const PressureTerms P = pressureTerms(dL, tt);
             ++evaluations;
-            if (P.J < Jt && P.Jd > 0)
+            if (P.J > 0 && P.J < Jt && P.Jd > 0)
             {
                 // Guess: the first (ln J) Newton step from dL
                 return solveBracketed
@@ -820,7 +820,11 @@ inline bool inRange(double T, double p, std::string* why = nullptr)
 //  216.592-1100 K or a negative or non-finite density
 inline double pressure(double T, double rho)
 {
-    if (!(T >= TminEos && T <= TmaxEos) || !(rho >= 0 && std::isfinite(rho)))
+    if
+    (
+        !(std::isfinite(T) && T >= TminEos && T <= TmaxEos)
+     || !(std::isfinite(rho) && rho >= 0)
+    )
     {
         throw std::domain_error
         (
@@ -898,7 +902,7 @@ inline double density(double T, double p)
 //  std::domain_error outside that range or without convergence
 inline spanWagner::Saturation saturation(double T)
 {
-    if (!(T >= Tt && T < Tc))
+    if (!(std::isfinite(T) && T >= Tt && T < Tc))
     {
         throw std::domain_error
         (

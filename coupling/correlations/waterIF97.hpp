@@ -326,8 +326,8 @@ inline double viscosity(double T, double rho)
 {
     if
     (
-        !(T >= TminViscosity && T <= TmaxViscosity)
-     || !(rho > 0 && std::isfinite(rho))
+        !(std::isfinite(T) && T >= TminViscosity && T <= TmaxViscosity)
+     || !(std::isfinite(rho) && rho > 0)
     )
     {
         throw std::domain_error
