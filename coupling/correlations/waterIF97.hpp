@@ -6,11 +6,13 @@
 // A pure formula (no OpenFOAM, no libdem).
 //
 //   Region 1 (IF97 Eq. 7, Table 2, 34 coefficients):
-//     g(p, T)/(R T) = gamma(pi, tau) = sum_i n_i (7.1 - pi)^I_i (tau - 1.222)^J_i
+//     g(p, T)/(R T) = gamma(pi, tau)
+//                   = sum_i n_i (7.1 - pi)^I_i (tau - 1.222)^J_i
 //     pi = p/p*, tau = T*/T,  p* = 16.53 MPa, T* = 1386 K, R = 461.526 J/(kg K)
 //   and from it (IF97 Table 3; gamma_x = d gamma/dx):
 //     v   = (R T/p) pi gamma_pi                  rho = 1/v
-//     c_f = (1/rho)(d rho/d p)_T = -(1/v)(dv/dp)_T = -(1/p) pi gamma_pipi/gamma_pi
+//     c_f = (1/rho)(d rho/d p)_T = -(1/v)(dv/dp)_T
+//         = -(1/p) pi gamma_pipi/gamma_pi
 //     h   = R T tau gamma_tau,  u = R T (tau gamma_tau - pi gamma_pi)
 //     s   = R (tau gamma_tau - gamma),  cp = -R tau^2 gamma_tautau
 //     cv  = R (-tau^2 gamma_tautau + (gamma_pi - tau gamma_pitau)^2/gamma_pipi)
@@ -31,7 +33,8 @@
 //     mu = mu* mu0(Tb) mu1(Tb, rhob) mu2,  Tb = T/647.096 K,
 //     rhob = rho/(322 kg/m^3), mu* = 1e-6 Pa s
 //     mu0 = 100 Tb^(1/2)/sum_{i=0}^{3} H_i/Tb^i
-//     mu1 = exp(rhob sum_{i=0}^{5} (1/Tb - 1)^i sum_{j=0}^{6} H_ij (rhob - 1)^j)
+//     mu1 = exp(rhob sum_{i=0}^{5} (1/Tb - 1)^i
+//                    sum_{j=0}^{6} H_ij (rhob - 1)^j)
 //     mu2 = 1: the critical enhancement is left out, as the release allows
 //     for industrial use; it is significant only in a small region around
 //     the critical point (T within a few K of 647.096 K, rho near
