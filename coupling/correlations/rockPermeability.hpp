@@ -65,6 +65,12 @@ inline double resistance(double n, double mu, double k)
     return n*n*mu/k;
 }
 
+//- Eq (2)'s s = min(1, f/f_c): the share of the rock's resistance [-]
+inline double rockShare(double f, double fc)
+{
+    return std::min(1.0, std::max(0.0, f)/fc);
+}
+
 //- Eq (2): matrix resistance from the intact fraction f [kg/(m^3 s)]
 inline double matrixResistance
 (
@@ -74,7 +80,7 @@ inline double matrixResistance
     double Kpack        //!< the pack's drag law [kg/(m^3 s)]
 )
 {
-    const double s = std::min(1.0, std::max(0.0, f)/fc);
+    const double s = rockShare(f, fc);
     return Kpack + s*(Krock - Kpack);
 }
 

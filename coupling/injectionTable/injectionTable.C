@@ -7,6 +7,9 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "injectionTable.H"
+#include "couplingParticles.H"
+
+#include <limits>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -69,7 +72,8 @@ void Foam::bpm::injectionTable::writeFileHeader()
     (
         os,
         "boreholePressure: area-weighted mean of p on the borehole patch"
-        " [Pa]; bonds: intact; broken/tension/shear: cumulative breaks"
+        " [Pa]; bonds: intact; broken/tension/shear: cumulative breaks;"
+        " pInitiation: p of the cell of the injection's first break [Pa]"
     );
 
     writeCommented(os, "Time");
@@ -78,6 +82,7 @@ void Foam::bpm::injectionTable::writeFileHeader()
     writeTabbed(os, "broken");
     writeTabbed(os, "tension");
     writeTabbed(os, "shear");
+    writeTabbed(os, "pInitiation");
     os  << endl;
 }
 
@@ -97,7 +102,10 @@ Foam::bpm::injectionTable::injectionTable
         "breaks",
         tableOptions(patchi >= 0)
     ),
-    patchi_(patchi)
+    patchi_(patchi),
+    initiationCell_(-1),
+    initiationFound_(false),
+    nScanned_(0)
 {
     writeFileHeader();
 }
@@ -134,13 +142,70 @@ Foam::scalar Foam::bpm::injectionTable::boreholePressure
 }
 
 
+Foam::scalar Foam::bpm::injectionTable::initiationPressure
+(
+    const volScalarField& p,
+    const dem::World& world
+)
+{
+    if (!active())
+    {
+        return std::numeric_limits<scalar>::quiet_NaN();
+    }
+
+    const auto& breaks = world.breaks();
+    if (!initiationFound_)
+    {
+        // Every processor holds the whole break log (the DEM is
+        // replicated): the same first event everywhere
+        for (; nScanned_ < breaks.size(); ++nScanned_)
+        {
+            const auto& e = breaks[nScanned_];
+            if (e.pressure > 0)
+            {
+                initiationFound_ = true;
+                labelList cell
+                (
+                    1,
+                    p.mesh().findCell
+                    (
+                        point(e.centre.x, e.centre.y, e.centre.z)
+                    )
+                );
+                couplingParticles::keepLowestProcessor(cell);
+                initiationCell_ = cell[0];
+                break;
+            }
+        }
+    }
+    if (!initiationFound_)
+    {
+        return std::numeric_limits<scalar>::quiet_NaN();
+    }
+
+    // Outside the mesh on every processor: nan
+    const label found =
+        returnReduce(initiationCell_ >= 0 ? 1 : 0, sumOp<label>());
+    if (!found)
+    {
+        return std::numeric_limits<scalar>::quiet_NaN();
+    }
+    return returnReduce
+    (
+        initiationCell_ >= 0 ? p[initiationCell_] : scalar(0),
+        sumOp<scalar>()
+    );
+}
+
+
 void Foam::bpm::injectionTable::write
 (
     const scalar boreholePressure,
     const label nBonds,
     const label nBroken,
     const label nTension,
-    const label nShear
+    const label nShear,
+    const scalar pInitiation
 )
 {
     if (!active() || !writeToFile())
@@ -152,7 +217,7 @@ void Foam::bpm::injectionTable::write
 
     writeCurrentTime(os);
     os  << tab << boreholePressure << tab << nBonds << tab << nBroken
-        << tab << nTension << tab << nShear << endl;
+        << tab << nTension << tab << nShear << tab << pInitiation << endl;
 }
 
 

@@ -13,7 +13,14 @@ Description
     the borehole patch) and the cumulative bond breaks, in
     postProcessing/injection/<startTime>/breaks.dat:
 
-        Time  boreholePressure  bonds  broken  tension  shear
+        Time  boreholePressure  bonds  broken  tension  shear  pInitiation
+
+    pInitiation is the pore pressure p [Pa] of the cell that holds the
+    centre of the first bond break of the injection (the first break event
+    recorded with a borehole pressure above 0): the p_f of the paper's Eq 14
+    ("the pressure of the fluid cell at the crack initiation location").
+    nan until that break. The cell is found again from the DEM's break log
+    on restart, so a restarted run writes the same column.
 
     The borehole pressure is also what libdem stores with each break event
     (dem::World::setEventPressure), so the broken-bond records carry the
@@ -44,6 +51,8 @@ SourceFiles
 #include "volFields.H"
 #include "surfaceFields.H"
 
+#include "dem/World.hpp"
+
 namespace Foam
 {
 namespace bpm
@@ -61,6 +70,16 @@ class injectionTable
 
         //- The borehole patch, -1 when off
         label patchi_;
+
+        //- The cell of the first break of the injection on this processor
+        //  (-1: not found yet, or on another processor)
+        label initiationCell_;
+
+        //- Whether that break has been found (on any processor)
+        bool initiationFound_;
+
+        //- Break events looked at so far
+        std::size_t nScanned_;
 
 
     // Private Member Functions
@@ -96,6 +115,15 @@ public:
         //  processors [Pa]; 0 when inactive
         scalar boreholePressure(const volScalarField& p) const;
 
+        //- p of the cell of the first break of the injection in world's
+        //  break log (looked for among the breaks not yet seen), over all
+        //  processors [Pa]; nan before it
+        scalar initiationPressure
+        (
+            const volScalarField& p,
+            const dem::World& world
+        );
+
         //- One row at the current time
         void write
         (
@@ -103,7 +131,8 @@ public:
             const label nBonds,
             const label nBroken,
             const label nTension,
-            const label nShear
+            const label nShear,
+            const scalar pInitiation
         );
 };
 

@@ -6,16 +6,62 @@
 // fluxes (as DPMFoam's phicForces), so that a hydrostatic state is kept
 // exactly.
 
-fvVectorMatrix UEqn
-(
-    fvm::ddt(n, U) + fvm::div(nPhi, U)
-  - fvm::Sp(fvc::ddt(n) + fvc::div(nPhi), U)
-  - fvm::laplacian(nf*nu, U)
-  - fvc::div(n*nu*dev2(T(fvc::grad(U))))
- ==
-  - fvm::Sp(exchange.Ksl()/rho, U)
-  + exchange.Ksl()*exchange.Us()/rho
-);
+//
+// With a permeability model of mobility scale S (rockPermeability.md, Time
+// scales) the drag K carries a factor 1/S; in the cells with solid the
+// fluid's inertia carries 1/S as well, so that its relaxation time against
+// the drag, rho/K, keeps its physical ratio to the fluid step (without it,
+// flow along a crack would be limited by inertia instead of by the cubic
+// law). Cells without solid (the bore side, the margin) keep their
+// inertia. Without a model the equation is the one below, unchanged.
+tmp<fvVectorMatrix> tUEqn;
+
+if (!permeability->active())
+{
+    tUEqn =
+    (
+        fvm::ddt(n, U) + fvm::div(nPhi, U)
+      - fvm::Sp(fvc::ddt(n) + fvc::div(nPhi), U)
+      - fvm::laplacian(nf*nu, U)
+      - fvc::div(n*nu*dev2(T(fvc::grad(U))))
+     ==
+      - fvm::Sp(exchange.Ksl()/rho, U)
+      + exchange.Ksl()*exchange.Us()/rho
+    );
+}
+else
+{
+    const scalar S = permeability->mobilityScale();
+
+    // 1/S where the cell has solid (a resistance), 1 elsewhere
+    volScalarField::Internal inertia
+    (
+        IOobject("inertia", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimless, Zero)
+    );
+    const volSymmTensorField& Kp = permeability->K();
+    forAll(inertia, celli)
+    {
+        inertia[celli] = magSqr(Kp[celli]) > 0 ? 1/S : 1;
+    }
+
+    tUEqn =
+    (
+        inertia
+       *(
+            fvm::ddt(n, U) + fvm::div(nPhi, U)
+          - fvm::Sp(fvc::ddt(n) + fvc::div(nPhi), U)
+        )
+      - fvm::laplacian(nf*nu, U)
+      - fvc::div(n*nu*dev2(T(fvc::grad(U))))
+     ==
+      - fvm::Sp(exchange.Ksl()/rho, U)
+      + exchange.Ksl()*exchange.Us()/rho
+    );
+}
+
+fvVectorMatrix& UEqn = tUEqn.ref();
 
 UEqn.relax();
 

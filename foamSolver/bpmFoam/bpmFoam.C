@@ -191,7 +191,8 @@ int main(int argc, char *argv[])
                     label(demWorld.nBonds()),
                     nDemTension + nDemShear,
                     nDemTension,
-                    nDemShear
+                    nDemShear,
+                    injection.initiationPressure(p, demWorld)
                 );
             }
 

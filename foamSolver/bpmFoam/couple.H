@@ -29,7 +29,8 @@
         bondNetwork.update(demWorld);
         permeability->update
         (
-            couplingParticles, bondNetwork, n, U, rhoField, muField
+            couplingParticles, voidFraction->weights(), bondNetwork, n, U,
+            rhoField, muField
         );
     }
 
@@ -51,7 +52,10 @@
     // The permeability's drag: its reaction on the particles
     if (permeability->active())
     {
-        permeability->addForce(couplingParticles, n, U, particleForce);
+        permeability->addForce
+        (
+            couplingParticles, voidFraction->weights(), n, U, particleForce
+        );
     }
 
     exchange.update

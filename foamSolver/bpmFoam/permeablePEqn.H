@@ -1,12 +1,34 @@
 // Pressure with a permeability model's tensor resistance (permeableUEqn.H
 // made rTU), included by pEqn.H: the pressure equation of pEqn.H (and of
-// compressiblePEqn.H for c_f > 0) with the tensor Dp = n_f rTU_f/rho,
+// compressiblePEqn.H for c_f > 0) with the tensor Dp = n_f rTU_f/rho
+// (rTU_f the harmonic face value, below),
 //     phi = phiHbyA - (Dp & Sf) . grad(p)  (laplacian with tensor gamma),
 // HbyA = rTU & (H + K Us/rho), and U reconstructed as
 // U = HbyA + rTU & (n g - n grad(p)/rho).
+//
+// Mass balance: the skeleton's motion pumps fluid only in the share
+// `pumping` of each cell (the permeability model's; 0 in intact rock, 1 in
+// a pack). In intact rock the balance is that of the fluid's flux relative
+// to the skeleton, n (u - u_s): the DEM pack's n and u_s change by
+// grain-scale rearrangements (and by the servo walls' loading) that a
+// tight matrix (t_diff >> dt) would turn into pressures of GPa, while the
+// rock it stands for has a porosity of a few per cent
+// (doc/models/rockPermeability.md, Mass balance). With c_f > 0,
+//     c_f n ddt(p) + pumping r ddt(n)
+//   + div(n_f r_f (phiHbyA - phiSkeleton)) - laplacian(n_f r_f Dp, p) = 0
+// with r = rho/rho0 (1 where c_f = 0) and phiSkeleton the part of phiHbyA
+// that moves with the skeleton (below): in intact rock the fluid moves
+// relative to its skeleton by the Darcy flux alone.
 {
+    const volScalarField& pumping = permeability->pumping();
+
     const volTensorField& rTU = trTU();
-    const surfaceTensorField rTUf("rTUf", fvc::interpolate(rTU));
+
+    // On the faces the resistances add in series: rTU_f is the inverse of
+    // the interpolated AU = rTU^-1 (a harmonic mean), so that a face between
+    // tight rock and an open cell is as tight as the rock half of it
+    // (linear interpolation of rTU would make it as open as the open half)
+    const surfaceTensorField rTUf("rTUf", inv(fvc::interpolate(inv(rTU))));
 
     const surfaceTensorField Dp("Dp", nf*rTUf/rho);
 
@@ -36,6 +58,26 @@
 
     phiHbyA += phiForcesT;
 
+    // The explicit flux that moves with the skeleton: all of phiHbyA on a
+    // face that touches rock (pumping < 1 on either side: the smaller
+    // pumping of the two cells), none in a pack or open fluid. There the
+    // fluid crosses a face only by the pressure-driven (Darcy) flux of the
+    // laplacian; an explicit flux of an open neighbour would otherwise have
+    // to pass the rock's matrix and raise pressures of MPa
+    surfaceScalarField pumpingf("pumpingf", fvc::interpolate(pumping));
+    {
+        const labelUList& own = mesh.owner();
+        const labelUList& nei = mesh.neighbour();
+        forAll(pumpingf, facei)
+        {
+            pumpingf[facei] = min(pumping[own[facei]], pumping[nei[facei]]);
+        }
+    }
+    const surfaceScalarField phiSkeleton
+    (
+        "phiSkeleton", (1 - pumpingf)*phiHbyA
+    );
+
     if (fluid.compressible())
     {
         const dimensionedScalar& cf = fluid.compressibility();
@@ -51,9 +93,9 @@
         {
             fvScalarMatrix pEqn
             (
-                cf*fvm::ddt(n, p)
-              + (1 - cf*pRef0)*fvc::ddt(n)
-              + fvc::div(nRf*phiHbyA)
+                cf*n*fvm::ddt(p)
+              + pumping*(rhoField/rho)*fvc::ddt(n)
+              + fvc::div(nRf*(phiHbyA - phiSkeleton))
               - fvm::laplacian(nRf*Dp, p)
             );
 
@@ -70,8 +112,8 @@
 
                 const volScalarField contErr
                 (
-                    cf*fvc::ddt(n, p) + (1 - cf*pRef0)*fvc::ddt(n)
-                  + fvc::div(nRf*phi)
+                    cf*n*fvc::ddt(p) + pumping*(rhoField/rho)*fvc::ddt(n)
+                  + fvc::div(nRf*(phi - phiSkeleton))
                 );
 
                 Info<< "time step mass continuity errors : sum local = "
@@ -96,7 +138,7 @@
             (
                 fvm::laplacian(nf*Dp, p)
              ==
-                fvc::div(nf*phiHbyA) + fvc::ddt(n)
+                fvc::div(nf*(phiHbyA - phiSkeleton)) + pumping*fvc::ddt(n)
             );
 
             pEqn.setReference(pRefCell, pRefValue);
@@ -116,6 +158,18 @@
 
         nPhi = nf*phi;
 
-        #include "fluidContinuityErrs.H"
+        // Continuity error of the balance solved (relative to the skeleton
+        // in rock)
+        const volScalarField contErr
+        (
+            pumping*fvc::ddt(n) + fvc::div(nf*(phi - phiSkeleton))
+        );
+        Info<< "time step continuity errors : sum local = "
+            << runTime.deltaTValue()
+              *mag(contErr)().weightedAverage(mesh.V()).value()
+            << ", global = "
+            << runTime.deltaTValue()
+              *contErr.weightedAverage(mesh.V()).value()
+            << endl;
     }
 }

@@ -76,6 +76,7 @@ Foam::bpm::permeabilityModels::bondedRock::bondedRock
 void Foam::bpm::permeabilityModels::bondedRock::update
 (
     const couplingParticles& particles,
+    const particleCellWeights& weights,
     const bondNetwork& bonds,
     const volScalarField& n,
     const volVectorField& U,
@@ -87,42 +88,49 @@ void Foam::bpm::permeabilityModels::bondedRock::update
 
     const label nCells = mesh_.nCells();
     const scalarField& Vc = mesh_.V();
-    const labelList& cell = particles.cell();
     const vectorField& x = particles.x();
     const vectorField& v = particles.v();
     const scalarField& d = particles.d();
     const scalarField& V = particles.V();
 
-    // Solid volume, volume-weighted diameter and velocity of each cell
+    // Solid volume, volume-weighted diameter and velocity of each cell,
+    // with the void fraction's shares
     scalarField Vs(nCells, Zero);
     scalarField Vd(nCells, Zero);
     vectorField Vv(nCells, Zero);
-    forAll(cell, i)
+    for (label i = 0; i < weights.size(); ++i)
     {
-        const label c = cell[i];
-        if (c >= 0)
+        for (label k = weights.begin(i); k < weights.end(i); ++k)
         {
-            Vs[c] += V[i];
-            Vd[c] += V[i]*d[i];
-            Vv[c] += V[i]*v[i];
+            const label c = weights.cell(k);
+            const scalar wV = weights.weight(k)*V[i];
+            Vs[c] += wV;
+            Vd[c] += wV*d[i];
+            Vv[c] += wV*v[i];
         }
     }
 
-    // Bond ends per cell, intact and broken
+    // Bond ends per cell, intact and broken, spread like the particle
     scalarField intactEnds(nCells, Zero);
     scalarField brokenEnds(nCells, Zero);
+    const label nWeighted = weights.size();
     for (const labelPair& b : bonds.intact())
     {
         for (const label i : {b.first(), b.second()})
         {
-            if (cell[i] >= 0)
+            if (i >= nWeighted)
             {
-                intactEnds[cell[i]] += 1;
+                continue;
+            }
+            for (label k = weights.begin(i); k < weights.end(i); ++k)
+            {
+                intactEnds[weights.cell(k)] += weights.weight(k);
             }
         }
     }
 
-    // Cubic-law conductivity of the broken bonds, half to each end's cell
+    // Cubic-law conductivity of the broken bonds, half to each end,
+    // spread like the end's particle
     symmTensorField kFrac(nCells, Zero);
     for (const labelPair& b : bonds.broken())
     {
@@ -140,11 +148,16 @@ void Foam::bpm::permeabilityModels::bondedRock::update
         const symmTensor plane = symmTensor::I - sqr(e);
         for (const label end : {i, j})
         {
-            const label c = cell[end];
-            if (c >= 0)
+            if (end >= nWeighted)
             {
-                brokenEnds[c] += 1;
-                kFrac[c] += 0.5*rp::facetPermeability(a, w, Vc[c])*plane;
+                continue;
+            }
+            for (label k = weights.begin(end); k < weights.end(end); ++k)
+            {
+                const label c = weights.cell(k);
+                const scalar share = 0.5*weights.weight(k);
+                brokenEnds[c] += weights.weight(k);
+                kFrac[c] += share*rp::facetPermeability(a, w, Vc[c])*plane;
             }
         }
     }
@@ -152,6 +165,7 @@ void Foam::bpm::permeabilityModels::bondedRock::update
     symmTensorField& K = K_.primitiveFieldRef();
     symmTensorField& k = k_.primitiveFieldRef();
     vectorField& Us = Us_.primitiveFieldRef();
+    scalarField& pumping = pumping_.primitiveFieldRef();
 
     for (label c = 0; c < nCells; ++c)
     {
@@ -160,6 +174,7 @@ void Foam::bpm::permeabilityModels::bondedRock::update
             K[c] = Zero;
             k[c] = Zero;
             Us[c] = Zero;
+            pumping[c] = 1;
             continue;
         }
 
@@ -178,6 +193,13 @@ void Foam::bpm::permeabilityModels::bondedRock::update
         const scalar Krock = rp::resistance(nc, muc, km_);
         const scalar Kmat =
             rp::matrixResistance(f, intactFraction_, Krock, Kpack);
+        // The pack's share of the matrix resistance: 1 only where the
+        // matrix is a pack (s = 0), ~0 wherever the rock's resistance
+        // counts at all
+        pumping[c] = min
+        (
+            1, (1 - rp::rockShare(f, intactFraction_))*Kpack/max(Kmat, VSMALL)
+        );
 
         if (Kmat <= VSMALL)
         {
@@ -194,6 +216,7 @@ void Foam::bpm::permeabilityModels::bondedRock::update
     K_.correctBoundaryConditions();
     k_.correctBoundaryConditions();
     Us_.correctBoundaryConditions();
+    pumping_.correctBoundaryConditions();
 }
 
 

@@ -20,7 +20,10 @@ Description
       - each broken bond (a break event of libdem) adds the cubic-law
         conductivity a w^3/(12 V_c) (I - e e) of a crack facet normal to the
         bond, aperture w = current surface separation + residualAperture,
-        facet area a = (R_A + R_B)^2, half to the cell of each particle.
+        facet area a = (R_A + R_B)^2, half to each of its particles, and
+        each particle's part over the cells its volume went to (the
+        void-fraction model's shares), as are its volume, velocity and
+        intact-bond count.
 
     The permeability tensor k = n^2 mu/K_mat I + k_frac; K = n^2 mu k^-1/S,
     with the mobility scale S (mobilityScale): the fluid's k/mu times S in
@@ -113,6 +116,7 @@ public:
         void update
         (
             const couplingParticles& particles,
+            const particleCellWeights& weights,
             const bondNetwork& bonds,
             const volScalarField& n,
             const volVectorField& U,
@@ -122,7 +126,7 @@ public:
 
         scalar permeability() const { return km_; }
         scalar residualAperture() const { return residualAperture_; }
-        scalar mobilityScale() const { return mobilityScale_; }
+        scalar mobilityScale() const override { return mobilityScale_; }
 };
 
 

@@ -62,6 +62,7 @@ public:
         void update
         (
             const couplingParticles&,
+            const particleCellWeights&,
             const bondNetwork&,
             const volScalarField&,
             const volVectorField&,

@@ -72,6 +72,20 @@ Foam::bpm::permeabilityModel::permeabilityModel
         mesh,
         dimensionedVector(dimVelocity, Zero),
         zeroGradientFvPatchVectorField::typeName
+    ),
+    pumping_
+    (
+        IOobject
+        (
+            "pumping",
+            mesh.time().timeName(),
+            mesh,
+            IOobject::NO_READ,
+            IOobject::NO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("one", dimless, 1.0),
+        zeroGradientFvPatchScalarField::typeName
     )
 {}
 
@@ -113,27 +127,27 @@ Foam::scalar Foam::bpm::permeabilityModel::readNonNegative
 void Foam::bpm::permeabilityModel::addForce
 (
     const couplingParticles& particles,
+    const particleCellWeights& weights,
     const volScalarField& n,
     const volVectorField& U,
     vectorField& force
 ) const
 {
-    const labelList& cell = particles.cell();
     const scalarField& V = particles.V();
 
-    forAll(cell, i)
+    for (label i = 0; i < weights.size(); ++i)
     {
-        const label c = cell[i];
-        if (c < 0)
+        for (label k = weights.begin(i); k < weights.end(i); ++k)
         {
-            continue;
+            const label c = weights.cell(k);
+            const scalar solid = 1 - n[c];
+            if (solid <= SMALL)
+            {
+                continue;
+            }
+            force[i] +=
+                weights.weight(k)*V[i]/solid*(K_[c] & (U[c] - Us_[c]));
         }
-        const scalar solid = 1 - n[c];
-        if (solid <= SMALL)
-        {
-            continue;
-        }
-        force[i] += V[i]/solid*(K_[c] & (U[c] - Us_[c]));
     }
 }
 

@@ -28,7 +28,10 @@ Description
     particle is Eq 12, -V_i grad p/(1 - n), whatever k. The drag acts
     against the cell's mean particle velocity, not each particle's own:
     with the K of a tight rock (n^2 mu/k_m ~ 1e15 kg/(m^3 s)) a particle's
-    vibration would otherwise become a force far above its bonds'.
+    vibration would otherwise become a force far above its bonds'. The
+    particles' volume, velocity and bonds count in each cell with the
+    void-fraction model's shares (divided: the cells a particle overlaps),
+    so that every cell with solid (n < 1) has a resistance.
 
     With a model other than none, list only the non-drag force models in
     forceModels (pressureGradient): the model is the drag.
@@ -59,6 +62,7 @@ SourceFiles
 
 #include "couplingParticles.H"
 #include "bondNetwork.H"
+#include "particleCellWeights.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -91,6 +95,11 @@ protected:
 
         //- Volume-mean particle velocity of each cell [m/s]
         volVectorField Us_;
+
+        //- The share of the skeleton's volume change ddt(n) that pumps
+        //  fluid in the mass balance [-]: 1 in a granular pack, 0 in
+        //  intact rock (see rockPermeability.md, Mass balance)
+        volScalarField pumping_;
 
 
     // Protected Member Functions
@@ -155,11 +164,17 @@ public:
         //  solver runs its scalar-drag equations unchanged)
         virtual bool active() const { return true; }
 
-        //- Set K, k and Us from the particles (located), the bonds, and
+        //- The mobility (fluid-time) scale S: the fluid runs S times
+        //  faster than the DEM (1: not scaled)
+        virtual scalar mobilityScale() const { return 1; }
+
+        //- Set K, k and Us from the particles (located, and spread over
+        //  cells with the void-fraction model's shares), the bonds, and
         //  the fluid's n, U, rho and mu
         virtual void update
         (
             const couplingParticles& particles,
+            const particleCellWeights& weights,
             const bondNetwork& bonds,
             const volScalarField& n,
             const volVectorField& U,
@@ -167,11 +182,14 @@ public:
             const volScalarField& mu
         ) = 0;
 
-        //- Add F_i = V_i/(1 - n) K (U - Us) of its cell to each particle
-        //  inside the mesh [N]
+        //- Add F_i = sum_c w_ic V_i/(1 - n_c) K_c (U_c - Us_c) to each
+        //  particle inside the mesh [N], over the cells c its volume went
+        //  to with the shares w_ic (centre: its centre's cell), so that
+        //  the particles of a cell take its drag K (U - Us) V_c in total
         void addForce
         (
             const couplingParticles& particles,
+            const particleCellWeights& weights,
             const volScalarField& n,
             const volVectorField& U,
             vectorField& force
@@ -180,6 +198,7 @@ public:
         const volSymmTensorField& K() const { return K_; }
         const volSymmTensorField& k() const { return k_; }
         const volVectorField& Us() const { return Us_; }
+        const volScalarField& pumping() const { return pumping_; }
 };
 
 
