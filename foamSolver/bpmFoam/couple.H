@@ -52,9 +52,15 @@
     // The permeability's drag: its reaction on the particles
     if (permeability->active())
     {
+        // The quasi-static (Darcy) drag of rock cells, n (rho g - grad p)
+        const volVectorField darcyDrag
+        (
+            "darcyDrag", n*(rhoField*g - fvc::grad(p))
+        );
         permeability->addForce
         (
-            couplingParticles, voidFraction->weights(), n, U, particleForce
+            couplingParticles, voidFraction->weights(), n, U, darcyDrag,
+            particleForce
         );
     }
 

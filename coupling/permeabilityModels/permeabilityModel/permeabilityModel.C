@@ -130,6 +130,7 @@ void Foam::bpm::permeabilityModel::addForce
     const particleCellWeights& weights,
     const volScalarField& n,
     const volVectorField& U,
+    const volVectorField& darcyDrag,
     vectorField& force
 ) const
 {
@@ -145,8 +146,10 @@ void Foam::bpm::permeabilityModel::addForce
             {
                 continue;
             }
-            force[i] +=
-                weights.weight(k)*V[i]/solid*(K_[c] & (U[c] - Us_[c]));
+            const vector D =
+                (1 - pumping_[c])*darcyDrag[c]
+              + pumping_[c]*(K_[c] & (U[c] - Us_[c]));
+            force[i] += weights.weight(k)*V[i]/solid*D;
         }
     }
 }

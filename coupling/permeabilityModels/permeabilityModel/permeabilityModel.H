@@ -182,16 +182,26 @@ public:
             const volScalarField& mu
         ) = 0;
 
-        //- Add F_i = sum_c w_ic V_i/(1 - n_c) K_c (U_c - Us_c) to each
-        //  particle inside the mesh [N], over the cells c its volume went
-        //  to with the shares w_ic (centre: its centre's cell), so that
-        //  the particles of a cell take its drag K (U - Us) V_c in total
+        //- Add F_i = sum_c w_ic V_i/(1 - n_c) D_c to each particle inside
+        //  the mesh [N], over the cells c its volume went to with the
+        //  shares w_ic (centre: its centre's cell), so that the particles
+        //  of a cell take its drag D V_c in total. The drag per unit volume
+        //      D = (1 - pumping) darcyDrag + pumping K (U - Us):
+        //  in rock the quasi-static (Darcy) drag darcyDrag = n (rho g -
+        //  grad p) that the fluid's momentum balance gives when its inertia
+        //  is negligible, in a pack K (U - Us). Why not K (U - Us) in rock:
+        //  the DEM holds the force over the fluid step while its particles
+        //  move, and K V dt/m ~ 1e5 there (K ~ 1e13 kg/(m^3 s)): a force
+        //  from a relative velocity that the skeleton's motion changes
+        //  within the step overshoots by that factor (explicit coupling of
+        //  a stiff drag)
         void addForce
         (
             const couplingParticles& particles,
             const particleCellWeights& weights,
             const volScalarField& n,
             const volVectorField& U,
+            const volVectorField& darcyDrag,
             vectorField& force
         ) const;
 
