@@ -8,6 +8,12 @@ License
 
 #include "fluidProperties.H"
 #include "Time.H"
+#include "volFields.H"
+
+#include "CO2SpanWagner.hpp"
+#include "waterIF97.hpp"
+
+#include <stdexcept>
 
 // * * * * * * * * * * * * * * Static Data Members * * * * * * * * * * * * * //
 
@@ -56,11 +62,71 @@ Foam::bpm::fluidProperties::fluidProperties(const objectRegistry& obr)
             IOobject::NO_WRITE
         )
     ),
-    rho_("rho", dimDensity, readPositive(*this, "rho")),
+    rho_("rho", dimDensity, 0),
     nu_("nu", dimViscosity, 0),
     compressibility_("compressibility", dimless/dimPressure, 0),
-    p0_("p0", dimPressure, 0)
+    p0_("p0", dimPressure, 0),
+    model_(getOrDefault<word>("model", "constant")),
+    T_(0),
+    pressureOffset_(0)
 {
+    if (model_ != "constant" && model_ != "CO2" && model_ != "water")
+    {
+        FatalIOErrorInFunction(*this)
+            << "Entry 'model' in " << name() << " is " << model_
+            << "; expected one of 3(constant CO2 water)" << nl
+            << exit(FatalIOError);
+    }
+
+    if (variable())
+    {
+        T_ = readPositive(*this, "temperature");
+        pressureOffset_ = readPositive(*this, "pressureOffset");
+        std::string why;
+        const bool ok =
+            model_ == "CO2"
+          ? ::bpm::correlations::co2::inRange(T_, pressureOffset_, &why)
+          : ::bpm::correlations::water::inRange(T_, pressureOffset_, &why);
+        if (!ok)
+        {
+            FatalIOErrorInFunction(*this)
+                << "Entries 'temperature' " << T_ << " K and 'pressureOffset' "
+                << pressureOffset_ << " Pa in " << name()
+                << " are outside the " << model_ << " model's range: "
+                << why.c_str() << nl << exit(FatalIOError);
+        }
+        scalar rho = 0, cf = 0, mu = 0;
+        try
+        {
+            if (model_ == "CO2")
+            {
+                const auto s =
+                    ::bpm::correlations::co2::state(T_, pressureOffset_);
+                rho = s.rho; cf = s.cf; mu = s.mu;
+            }
+            else
+            {
+                const auto s =
+                    ::bpm::correlations::water::state(T_, pressureOffset_);
+                rho = s.rho; cf = s.cf; mu = s.mu;
+            }
+        }
+        catch (const std::exception& e)
+        {
+            FatalIOErrorInFunction(*this)
+                << "The " << model_ << " model at 'temperature' " << T_
+                << " K and 'pressureOffset' " << pressureOffset_ << " Pa in "
+                << name() << ": " << e.what() << nl << exit(FatalIOError);
+        }
+        rho_.value() = rho;
+        nu_.value() = mu/rho;
+        compressibility_.value() = cf;
+        p0_.value() = 0;
+        return;
+    }
+
+    rho_.value() = readPositive(*this, "rho");
+
     const bool hasMu = found("mu");
     const bool hasNu = found("nu");
 
@@ -100,6 +166,68 @@ Foam::bpm::fluidProperties::fluidProperties(const objectRegistry& obr)
                 << exit(FatalIOError);
         }
         p0_.value() = get<scalar>("p0");
+    }
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::bpm::fluidProperties::correct
+(
+    const volScalarField& p,
+    volScalarField& rho,
+    volScalarField& psi,
+    volScalarField& mu
+) const
+{
+    if (!variable())
+    {
+        return;
+    }
+
+    const bool co2 = model_ == "CO2";
+    const auto eval = [&](const scalar pRel, const label celli)
+    {
+        const scalar pAbs = pRel + pressureOffset_;
+        try
+        {
+            if (co2)
+            {
+                const auto s = ::bpm::correlations::co2::state(T_, pAbs);
+                return vector(s.rho, s.rho*s.cf, s.mu);
+            }
+            const auto s = ::bpm::correlations::water::state(T_, pAbs);
+            return vector(s.rho, s.rho*s.cf, s.mu);
+        }
+        catch (const std::exception& e)
+        {
+            FatalErrorInFunction
+                << "The " << model_ << " model (" << name() << ") in cell "
+                << celli << ": T " << T_ << " K, p " << pAbs
+                << " Pa (absolute; bpmFoam's p " << pRel << " Pa): "
+                << e.what() << exit(FatalError);
+        }
+        return vector::zero;
+    };
+
+    forAll(p, celli)
+    {
+        const vector s = eval(p[celli], celli);
+        rho[celli] = s.x();
+        psi[celli] = s.y();
+        mu[celli] = s.z();
+    }
+    forAll(p.boundaryField(), patchi)
+    {
+        const fvPatchScalarField& pp = p.boundaryField()[patchi];
+        const labelUList& faceCells = pp.patch().faceCells();
+        forAll(pp, facei)
+        {
+            const vector s = eval(pp[facei], faceCells[facei]);
+            rho.boundaryFieldRef()[patchi][facei] = s.x();
+            psi.boundaryFieldRef()[patchi][facei] = s.y();
+            mu.boundaryFieldRef()[patchi][facei] = s.z();
+        }
     }
 }
 

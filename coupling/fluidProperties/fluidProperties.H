@@ -26,6 +26,23 @@ Description
     Units: p is bpmFoam's pressure in Pa (not kinematic), so c_f is in 1/Pa
     and p0 in Pa.
 
+    Real fluids (model CO2 or water, SPEC 5b): the density, the isothermal
+    compressibility and the viscosity of every cell are evaluated at the
+    case temperature and the cell's absolute pressure p + pressureOffset
+    (bpmFoam's p is relative: 0 at the drained faces) from Span & Wagner
+    (1996) with Fenghour et al. (1998) for CO2, IAPWS-IF97 region 1 with the
+    IAPWS 2008 viscosity for water (coupling/correlations,
+    doc/models/fluidProperties.md); rho, nu and the compressibility above
+    are then the reference state's, at p = 0. A state outside the model's
+    range stops the run naming the cell, T and p.
+    \verbatim
+    model           CO2;        // constant (default), CO2, water
+    temperature     313.15;     // [K]
+    pressureOffset  10e6;       // [Pa], the absolute pressure at p = 0
+    \endverbatim
+    These models need a permeability model (bpmFoam's permeable equations
+    use rho(p) cell by cell; the scalar-drag equations do not yet).
+
 Usage
     constant/transportProperties:
     \verbatim
@@ -56,6 +73,7 @@ SourceFiles
 
 #include "IOdictionary.H"
 #include "dimensionedScalar.H"
+#include "volFieldsFwd.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -85,6 +103,15 @@ class fluidProperties
 
         //- Reference pressure p0 [Pa], where rho = rho0 (0 if c_f = 0)
         dimensionedScalar p0_;
+
+        //- Property model: constant, CO2 or water
+        word model_;
+
+        //- Temperature [K] (CO2, water)
+        scalar T_;
+
+        //- Absolute pressure at p = 0 [Pa] (CO2, water)
+        scalar pressureOffset_;
 
 
 public:
@@ -124,6 +151,23 @@ public:
 
         //- Dynamic viscosity [Pa s]
         dimensionedScalar mu() const { return rho_*nu_; }
+
+        //- The property model's name
+        const word& model() const { return model_; }
+
+        //- Whether rho, c_f and mu vary with p cell by cell (CO2, water)
+        bool variable() const { return model_ != "constant"; }
+
+        //- Set rho [kg/m^3], psi = d rho/d p [kg/(m^3 Pa)] and mu [Pa s]
+        //  of every cell and boundary face from p (variable models;
+        //  FatalError naming the cell, T and p outside the model's range)
+        void correct
+        (
+            const volScalarField& p,
+            volScalarField& rho,
+            volScalarField& psi,
+            volScalarField& mu
+        ) const;
 };
 
 

@@ -58,6 +58,16 @@ if (couplingProperties.fluid())
     // The cell permeability (rock, broken bonds; default none)
     permeability = bpm::permeabilityModel::New(couplingProperties, mesh);
 
+    if (fluidPtr().variable() && !permeability->active())
+    {
+        FatalIOErrorInFunction(fluidPtr())
+            << "Entry 'model' " << fluidPtr().model() << " in "
+            << fluidPtr().name() << ": a real fluid's rho(p) is solved cell"
+            << " by cell by the permeable equations only; select a"
+            << " permeabilityModel (bondedRock) in "
+            << couplingProperties.objectPath() << nl << exit(FatalIOError);
+    }
+
     // The fluid's initial fields must be there
     for (const word& fieldName : {"p", "U"})
     {

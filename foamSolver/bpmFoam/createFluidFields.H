@@ -142,6 +142,33 @@ volScalarField muField
     zeroGradientFvPatchScalarField::typeName
 );
 
+// psi = d rho/d p [kg/(m^3 Pa)] and, for a real fluid (model CO2 or water
+// in transportProperties), rho, psi and mu of every cell from p
+volScalarField psiField
+(
+    IOobject
+    (
+        "psi",
+        runTime.timeName(),
+        mesh,
+        IOobject::NO_READ,
+        IOobject::NO_WRITE
+    ),
+    rhoField*fluid.compressibility()
+);
+
+if (fluid.variable())
+{
+    fluid.correct(p, rhoField, psiField, muField);
+    rhoField.oldTime();
+    muField.writeOpt() = IOobject::AUTO_WRITE;
+    Info<< "Real fluid (" << fluid.model() << "): rho from "
+        << gMin(rhoField.primitiveField()) << " to "
+        << gMax(rhoField.primitiveField()) << " kg/m^3, mu from "
+        << gMin(muField.primitiveField()) << " to "
+        << gMax(muField.primitiveField()) << " Pa s" << nl << endl;
+}
+
 // A compressible fluid's storage term fixes the pressure level: no
 // reference cell. The old-time p is kept from the first step on (the
 // storage term's ddt(n, p))

@@ -30,13 +30,33 @@
     // (linear interpolation of rTU would make it as open as the open half)
     const surfaceTensorField rTUf("rTUf", inv(fvc::interpolate(inv(rTU))));
 
-    const surfaceTensorField Dp("Dp", nf*rTUf/rho);
+    // A real fluid's density cell by cell, else the constant rho0
+    const bool cellRho = fluid.variable();
+    tmp<volScalarField> tRhoM
+    (
+        cellRho
+      ? tmp<volScalarField>(rhoField)
+      : tmp<volScalarField>::New
+        (
+            IOobject("rhoM", runTime.timeName(), mesh),
+            mesh,
+            rho
+        )
+    );
+    const volScalarField& rhoM = tRhoM();
+
+    const surfaceTensorField Dp
+    (
+        "Dp",
+        cellRho ? nf*rTUf/fvc::interpolate(rhoM) : nf*rTUf/rho
+    );
 
     volVectorField HbyA
     (
         constrainHbyA
         (
-            rTU & (UEqn.H() + (permeability->K() & permeability->Us())/rho),
+            rTU
+          & (UEqn.H() + (permeability->K() & permeability->Us())/rhoM),
             U,
             p
         )
@@ -91,10 +111,26 @@
 
         while (pimple.correctNonOrthogonal())
         {
+            // Storage: c_f n ddt(p) for the constant model; for a real
+            // fluid the Newton-linearised n (rho(p) - rho^o)/(rho0 dt)
+            // about the latest iterate p*, rho(p) ~ rho* + psi* (p - p*),
+            // which conserves mass as the correctors converge
+            const dimensionedScalar rDeltaT(1/runTime.deltaT());
+            tmp<fvScalarMatrix> tStorage
+            (
+                cellRho
+              ? (
+                    fvm::Sp(n*psiField*rDeltaT/rho, p)
+                  + n*(rhoField - psiField*p - rhoField.oldTime())
+                   *rDeltaT/rho
+                )
+              : cf*n*fvm::ddt(p)
+            );
+
             fvScalarMatrix pEqn
             (
-                cf*n*fvm::ddt(p)
-              + pumping*(rhoField/rho)*fvc::ddt(n)
+                tStorage
+              + pumping*(rhoField.oldTime()/rho)*fvc::ddt(n)
               + fvc::div(nRf*(phiHbyA - phiSkeleton))
               - fvm::laplacian(nRf*Dp, p)
             );
@@ -107,12 +143,22 @@
 
                 p.relax();
 
-                U = HbyA + (rTU & (n*g - n*fvc::grad(p)/rho));
+                U = HbyA + (rTU & (n*g - n*fvc::grad(p)/rhoM));
                 U.correctBoundaryConditions();
+
+                if (cellRho)
+                {
+                    fluid.correct(p, rhoField, psiField, muField);
+                }
 
                 const volScalarField contErr
                 (
-                    cf*n*fvc::ddt(p) + pumping*(rhoField/rho)*fvc::ddt(n)
+                    (
+                        cellRho
+                      ? n*(rhoField - rhoField.oldTime())*rDeltaT/rho
+                      : cf*n*fvc::ddt(p)
+                    )
+                  + pumping*(rhoField.oldTime()/rho)*fvc::ddt(n)
                   + fvc::div(nRf*(phi - phiSkeleton))
                 );
 
@@ -128,7 +174,10 @@
 
         nPhi = nf*phi;
 
-        rhoField = rho*(1 + cf*(p - pRef0));
+        if (!cellRho)
+        {
+            rhoField = rho*(1 + cf*(p - pRef0));
+        }
     }
     else
     {
@@ -151,7 +200,7 @@
 
                 p.relax();
 
-                U = HbyA + (rTU & (n*g - n*fvc::grad(p)/rho));
+                U = HbyA + (rTU & (n*g - n*fvc::grad(p)/rhoM));
                 U.correctBoundaryConditions();
             }
         }

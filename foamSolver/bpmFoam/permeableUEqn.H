@@ -32,19 +32,33 @@
     );
     volTensorField& rTU = trTU.ref();
 
+    // A real fluid's density cell by cell (rhoField), else rho0
+    const bool cellRho = fluid.variable();
     forAll(A, celli)
     {
-        rTU[celli] = inv(A[celli]*tensor::I + tensor(Kperm[celli])/rho.value());
+        const scalar rhoc = cellRho ? rhoField[celli] : rho.value();
+        rTU[celli] = inv(A[celli]*tensor::I + tensor(Kperm[celli])/rhoc);
     }
     rTU.correctBoundaryConditions();
 
     if (pimple.momentumPredictor())
     {
-        U = rTU
-          & (
-                UEqn.H() + (Kperm & permeability->Us())/rho
-              + n*g - n*fvc::grad(p)/rho
-            );
+        if (cellRho)
+        {
+            U = rTU
+              & (
+                    UEqn.H() + (Kperm & permeability->Us())/rhoField
+                  + n*g - n*fvc::grad(p)/rhoField
+                );
+        }
+        else
+        {
+            U = rTU
+              & (
+                    UEqn.H() + (Kperm & permeability->Us())/rho
+                  + n*g - n*fvc::grad(p)/rho
+                );
+        }
         U.correctBoundaryConditions();
     }
 }
