@@ -256,7 +256,7 @@ inline bool inRange(double T, double p, std::string* why = nullptr)
     else if (T > TmaxRegion1)
     {
         reason = "T above 623.15 K, the upper end of IF97 region 1"
-            " (regions 2, 3, 5 are not implemented)";
+            " (the compressed liquid, the only region this model covers)";
     }
     else if (p > pMaxRegion1)
     {
@@ -264,8 +264,8 @@ inline bool inRange(double T, double p, std::string* why = nullptr)
     }
     else if (!(p >= if97::saturationPressure(T)))
     {
-        reason = "p below the saturation pressure (steam, IF97 region 2,"
-            " not implemented)";
+        reason = "p below the saturation pressure: steam (IF97 region 2),"
+            " outside this liquid-water model";
     }
     if (reason && why)
     {
