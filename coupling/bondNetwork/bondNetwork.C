@@ -13,6 +13,19 @@ License
 
 void Foam::bpm::bondNetwork::update(const dem::World& world)
 {
+    if
+    (
+        nBreaks_ == std::int64_t(world.breaks().size())
+     && step_ == world.stepCount()
+     && nBonds_ == world.nBonds()
+    )
+    {
+        return;
+    }
+    step_ = world.stepCount();
+    nBonds_ = world.nBonds();
+    nBreaks_ = std::int64_t(world.breaks().size());
+
     const auto& bonds = world.bonds();
 
     label nIntact = 0;

@@ -16,6 +16,11 @@ Description
 
     A broken bond whose particle has been removed is dropped.
 
+    The lists change only when the DEM steps: update() keeps them when the
+    world's step count, intact-bond count and break count are those of the
+    last update (bpmFoam exchanges twice per fluid step, before and after
+    the fluid solution, with the DEM still in between).
+
 SourceFiles
     bondNetwork.C
 
@@ -50,6 +55,12 @@ class bondNetwork
         //- Particle pairs of the broken bonds
         List<labelPair> broken_;
 
+        //- The world's step count, bonds and breaks at the last update;
+        //  nBreaks_ -1 before the first
+        std::uint64_t step_ = 0;
+        std::size_t nBonds_ = 0;
+        std::int64_t nBreaks_ = -1;
+
 
 public:
 
@@ -61,7 +72,7 @@ public:
 
     // Member Functions
 
-        //- Copy the bond pairs of world
+        //- Copy the bond pairs of world (nothing to do if unchanged)
         void update(const dem::World& world);
 
         const List<labelPair>& intact() const { return intact_; }

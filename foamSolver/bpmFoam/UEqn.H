@@ -13,27 +13,18 @@
 // the drag, rho/K, keeps its physical ratio to the fluid step (without it,
 // flow along a crack would be limited by inertia instead of by the cubic
 // law). Cells without solid (the bore side, the margin) keep their
-// inertia. Without a model the equation is the one below, unchanged.
-tmp<fvVectorMatrix> tUEqn;
+// inertia. Without a model the inertia is not scaled: the same
+// operations in the same order as the plain equation.
+tmp<fvVectorMatrix> tInertia
+(
+    fvm::ddt(n, U) + fvm::div(nPhi, U)
+  - fvm::Sp(fvc::ddt(n) + fvc::div(nPhi), U)
+);
 
-if (!permeability->active())
+if (permeability->active())
 {
-    tUEqn =
-    (
-        fvm::ddt(n, U) + fvm::div(nPhi, U)
-      - fvm::Sp(fvc::ddt(n) + fvc::div(nPhi), U)
-      - fvm::laplacian(nf*nu, U)
-      - fvc::div(n*nu*dev2(T(fvc::grad(U))))
-     ==
-      - fvm::Sp(exchange.Ksl()/rho, U)
-      + exchange.Ksl()*exchange.Us()/rho
-    );
-}
-else
-{
-    const scalar S = permeability->mobilityScale();
-
     // 1/S where the cell has solid (a resistance), 1 elsewhere
+    const scalar S = permeability->mobilityScale();
     volScalarField::Internal inertia
     (
         IOobject("inertia", runTime.timeName(), mesh),
@@ -45,21 +36,18 @@ else
     {
         inertia[celli] = magSqr(Kp[celli]) > 0 ? 1/S : 1;
     }
-
-    tUEqn =
-    (
-        inertia
-       *(
-            fvm::ddt(n, U) + fvm::div(nPhi, U)
-          - fvm::Sp(fvc::ddt(n) + fvc::div(nPhi), U)
-        )
-      - fvm::laplacian(nf*nu, U)
-      - fvc::div(n*nu*dev2(T(fvc::grad(U))))
-     ==
-      - fvm::Sp(exchange.Ksl()/rho, U)
-      + exchange.Ksl()*exchange.Us()/rho
-    );
+    tInertia.ref() *= inertia;
 }
+
+tmp<fvVectorMatrix> tUEqn
+(
+    tInertia
+  - fvm::laplacian(nf*nu, U)
+  - fvc::div(n*nu*dev2(T(fvc::grad(U))))
+ ==
+  - fvm::Sp(exchange.Ksl()/rho, U)
+  + exchange.Ksl()*exchange.Us()/rho
+);
 
 fvVectorMatrix& UEqn = tUEqn.ref();
 

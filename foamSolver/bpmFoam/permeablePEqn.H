@@ -162,13 +162,7 @@
                   + fvc::div(nRf*(phi - phiSkeleton))
                 );
 
-                Info<< "time step mass continuity errors : sum local = "
-                    << runTime.deltaTValue()
-                      *mag(contErr)().weightedAverage(mesh.V()).value()
-                    << ", global = "
-                    << runTime.deltaTValue()
-                      *contErr.weightedAverage(mesh.V()).value()
-                    << endl;
+                #include "massContinuityErrs.H"
             }
         }
 

@@ -36,32 +36,10 @@ Foam::bpm::permeabilityModels::bondedRock::bondedRock
 )
 :
     permeabilityModel(coeffs, mesh),
-    km_(readNonNegative("permeability", true)),
-    residualAperture_(readNonNegative("residualAperture", false)),
-    intactFraction_
-    (
-        [this]()
-        {
-            const scalar half = 0.5;
-            const scalar fc = readNonNegative("intactFraction", true, &half);
-            if (fc > 1)
-            {
-                FatalIOErrorInFunction(coeffs_)
-                    << "Entry 'intactFraction' in " << coeffs_.name()
-                    << " is " << fc << "; expected a value in (0, 1]" << nl
-                    << exit(FatalIOError);
-            }
-            return fc;
-        }()
-    ),
-    mobilityScale_
-    (
-        [this]()
-        {
-            const scalar one = 1;
-            return readNonNegative("mobilityScale", true, &one);
-        }()
-    )
+    km_(readCoeff("permeability", true)),
+    residualAperture_(readCoeff("residualAperture", false)),
+    intactFraction_(readCoeff("intactFraction", true, 0.5, 1)),
+    mobilityScale_(readCoeff("mobilityScale", true, 1))
 {
     k_.writeOpt() = IOobject::AUTO_WRITE;
 

@@ -92,11 +92,12 @@ Foam::bpm::permeabilityModel::permeabilityModel
 
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //
 
-Foam::scalar Foam::bpm::permeabilityModel::readNonNegative
+Foam::scalar Foam::bpm::permeabilityModel::readCoeff
 (
     const word& keyword,
     const bool positive,
-    const scalar* defaultValue
+    const std::optional<scalar> defaultValue,
+    const scalar upper
 ) const
 {
     if (!coeffs_.found(keyword) && defaultValue)
@@ -110,13 +111,18 @@ Foam::scalar Foam::bpm::permeabilityModel::readNonNegative
             << nl << exit(FatalIOError);
     }
     const scalar value = coeffs_.get<scalar>(keyword);
-    if (!std::isfinite(value) || value < 0 || (positive && value == 0))
+    if
+    (
+        !std::isfinite(value) || value < 0 || (positive && value == 0)
+     || value > upper
+    )
     {
         FatalIOErrorInFunction(coeffs_)
             << "Entry '" << keyword << "' in " << coeffs_.name() << " is "
             << value << "; expected a finite value "
-            << (positive ? "> 0" : ">= 0") << nl
-            << exit(FatalIOError);
+            << (positive ? "> 0" : ">= 0")
+            << (upper < GREAT ? " and <= " + std::to_string(upper) : "")
+            .c_str() << nl << exit(FatalIOError);
     }
     return value;
 }

@@ -60,6 +60,8 @@ SourceFiles
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
 
+#include <optional>
+
 #include "couplingParticles.H"
 #include "bondNetwork.H"
 #include "particleCellWeights.H"
@@ -104,13 +106,15 @@ protected:
 
     // Protected Member Functions
 
-        //- A non-negative scalar of coeffs (required, or default if
-        //  given); FatalIOError naming the file and keyword otherwise
-        scalar readNonNegative
+        //- A scalar of coeffs, >= 0 (positive: > 0) and <= upper;
+        //  required without a default. FatalIOError naming the file and
+        //  the keyword for a missing, non-finite or out-of-range value
+        scalar readCoeff
         (
             const word& keyword,
             const bool positive,
-            const scalar* defaultValue = nullptr
+            const std::optional<scalar> defaultValue = std::nullopt,
+            const scalar upper = GREAT
         ) const;
 
 
