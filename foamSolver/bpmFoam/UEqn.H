@@ -8,42 +8,44 @@
 
 //
 // With a permeability model of mobility scale S (rockPermeability.md, Time
-// scales) the drag K carries a factor 1/S; in the cells with solid the
-// fluid's inertia carries 1/S as well, so that its relaxation time against
-// the drag, rho/K, keeps its physical ratio to the fluid step (without it,
-// flow along a crack would be limited by inertia instead of by the cubic
-// law). Cells without solid (the bore side, the margin) keep their
-// inertia. Without a model the inertia is not scaled: the same
-// operations in the same order as the plain equation.
+// scales) the fluid runs on a time scaled by S: the simulated velocity is
+// S times the physical one, the drag K and the viscosity carry 1/S. The
+// fluid's inertia is negligible in the physical flow (Darcy in rock,
+// Stokes in open cells at Re << 1); scaled, its convection would be S
+// times the physical (the S-times-faster flow along a crack jets into the
+// open cells at the bore with a dynamic pressure rho u^2/S of tens of MPa
+// at S = 1e4: measured, the open cells' pressure ran away at breakdown),
+// so it is left out, and the time derivative is kept with 1/S: a
+// relaxation of the velocity between steps (without it a Jacobi sweep of
+// the viscous operator in open cells keeps its odd-even mode: measured,
+// the fluid's Courant number alternated by 1e3 from step to step). The
+// steady state does not depend on it. Without a model (or S = 1) the
+// same operations in the same order as the plain equation.
+const scalar fluidTimeScale =
+    permeability->active() ? permeability->mobilityScale() : 1;
+
 tmp<fvVectorMatrix> tInertia
 (
-    fvm::ddt(n, U) + fvm::div(nPhi, U)
-  - fvm::Sp(fvc::ddt(n) + fvc::div(nPhi), U)
+    fluidTimeScale == 1
+  ? (
+        fvm::ddt(n, U) + fvm::div(nPhi, U)
+      - fvm::Sp(fvc::ddt(n) + fvc::div(nPhi), U)
+    )
+  : dimensionedScalar("rS", dimless, 1/fluidTimeScale)
+   *(fvm::ddt(n, U) - fvm::Sp(fvc::ddt(n), U))
 );
 
-if (permeability->active())
-{
-    // 1/S where the cell has solid (a resistance), 1 elsewhere
-    const scalar S = permeability->mobilityScale();
-    volScalarField::Internal inertia
-    (
-        IOobject("inertia", runTime.timeName(), mesh),
-        mesh,
-        dimensionedScalar(dimless, Zero)
-    );
-    const volSymmTensorField& Kp = permeability->K();
-    forAll(inertia, celli)
-    {
-        inertia[celli] = magSqr(Kp[celli]) > 0 ? 1/S : 1;
-    }
-    tInertia.ref() *= inertia;
-}
+// The viscosity of the momentum balance, nu/S
+const dimensionedScalar nuS
+(
+    nu.name(), nu.dimensions(), nu.value()/fluidTimeScale
+);
 
 tmp<fvVectorMatrix> tUEqn
 (
     tInertia
-  - fvm::laplacian(nf*nu, U)
-  - fvc::div(n*nu*dev2(T(fvc::grad(U))))
+  - fvm::laplacian(nf*nuS, U)
+  - fvc::div(n*nuS*dev2(T(fvc::grad(U))))
  ==
   - fvm::Sp(exchange.Ksl()/rho, U)
   + exchange.Ksl()*exchange.Us()/rho

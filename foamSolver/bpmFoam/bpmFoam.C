@@ -56,7 +56,13 @@ Usage
     forceModels         (ErgunWenYu pressureGradient);
     \endverbatim
     constant/transportProperties: rho and mu (or nu); 0/p [Pa], 0/U;
-    constant/g optional.
+    constant/g optional. A permeability model (permeabilityModel
+    bondedRock: doc/models/rockPermeability.md) solves the rock's tensor
+    resistance (permeableUEqn.H, permeablePEqn.H); a borehole patch of p
+    may be pressure-controlled (any fixed value) or flow-rate controlled
+    (boreholeFlowRate: doc/models/injection.md); couplingProperties'
+    injection { patch ...; endAfterBreaks N; } records the injection and
+    ends the run N breaks after its first.
 
 \*---------------------------------------------------------------------------*/
 
@@ -79,6 +85,7 @@ Usage
 #include "momentumExchange.H"
 #include "demOutput.H"
 #include "injectionTable.H"
+#include "boreholeFlowRateFvPatchScalarField.H"
 
 #include "dem/Packing.hpp"
 #include "dem/World.hpp"
@@ -194,6 +201,16 @@ int main(int argc, char *argv[])
                     nDemShear,
                     injection.initiationPressure(p, demWorld)
                 );
+
+                if (injection.endNow(demWorld))
+                {
+                    Info<< "bpmFoam: the injection has broken "
+                        << injection.injectionBreaks(demWorld)
+                        << " bonds (couplingProperties injection"
+                        << " endAfterBreaks): writing and ending at t = "
+                        << runTime.timeName() << nl << endl;
+                    runTime.writeAndEnd();
+                }
             }
 
             runTime.write();

@@ -56,6 +56,8 @@
             // pEqn.flux() = -n_f r_f Dp snGrad(p) |Sf| (the mass flux's
             // pressure part over rho0)
             phi = phiHbyA + pEqn.flux()/nRf;
+            // Flow-rate controlled bores: the flux this p gave
+            bpm::boreholeFlowRateFvPatchScalarField::solved(p, nf*phi);
 
             p.relax();
 

@@ -52,6 +52,8 @@ else
         if (pimple.finalNonOrthogonalIter())
         {
             phi = phiHbyA - pEqn.flux()/nf;
+            // Flow-rate controlled bores: the flux this p gave
+            bpm::boreholeFlowRateFvPatchScalarField::solved(p, nf*phi);
 
             p.relax();
 

@@ -1,10 +1,11 @@
 // Pressure with a permeability model's tensor resistance (permeableUEqn.H
 // made rTU), included by pEqn.H: the pressure equation of pEqn.H (and of
-// compressiblePEqn.H for c_f > 0) with the tensor Dp = n_f rTU_f/rho
-// (rTU_f the harmonic face value, below),
-//     phi = phiHbyA - (Dp & Sf) . grad(p)  (laplacian with tensor gamma),
-// HbyA = rTU & (H + K Us/rho), and U reconstructed as
-// U = HbyA + rTU & (n g - n grad(p)/rho).
+// compressiblePEqn.H for c_f > 0) with the face coefficient
+// Dp = n_f (Sn & rTU_f & Sn)/rho (rTU_f the harmonic face value; its
+// normal component, a two-point flux: below),
+//     phi = phiHbyA - Dp |Sf| snGrad(p),
+// HbyA = rTU & (H + K Us/rho), and U reconstructed from the face fluxes,
+// U = HbyA + reconstruct(phi - flux(HbyA)).
 //
 // Mass balance: the skeleton's motion pumps fluid only in the share
 // `pumping` of each cell (the permeability model's; 0 in intact rock, 1 in
@@ -45,10 +46,22 @@
     );
     const volScalarField& rhoM = tRhoM();
 
-    const surfaceTensorField Dp
+    // The face's coefficient of the pressure laplacian: n_f times the
+    // normal component Sn & D & Sn of the tensor D = rTU_f/rho (a two-point
+    // flux, as reservoir simulators use). The tensor laplacian's
+    // anisotropic part ((D - (Sn & D & Sn) Sn Sn) & Sf) . grad(p) would be an
+    // explicit source: along an open crack that is not aligned with the
+    // faces the anisotropy is 1e5 and more, the explicit part unbounded,
+    // and it lifted the pore pressure of the crack's cells to several
+    // times the bore's within a few steps (doc/models/rockPermeability.md,
+    // Forces). The flux across a face is then driven by the pressure
+    // difference of its two cells alone: bounded by the boundary
+    // pressures, and exact where the cracks and the faces are aligned.
+    const surfaceVectorField Sn(mesh.Sf()/mesh.magSf());
+    const surfaceScalarField Dp
     (
         "Dp",
-        cellRho ? nf*rTUf/fvc::interpolate(rhoM) : nf*rTUf/rho
+        nf*(Sn & (cellRho ? rTUf/fvc::interpolate(rhoM) : rTUf/rho) & Sn)
     );
 
     volVectorField HbyA
@@ -140,10 +153,20 @@
             if (pimple.finalNonOrthogonalIter())
             {
                 phi = phiHbyA + pEqn.flux()/nRf;
+                // Flow-rate controlled bores: the flux this p gave
+                bpm::boreholeFlowRateFvPatchScalarField::solved
+                (
+                    p, nf*(phi - phiSkeleton)
+                );
 
                 p.relax();
 
-                U = HbyA + (rTU & (n*g - n*fvc::grad(p)/rhoM));
+                // The velocity of the face fluxes (not rTU & grad(p): an
+                // open cell enclosed by rock has a huge rTU of its own,
+                // and the cell gradient of the pressure across its tight
+                // faces made its velocity grow by 1e6 m/s per step, an
+                // explicit flux that lifted its pressure above the bore's)
+                U = HbyA + cellReconstruct(phiForcesT + pEqn.flux()/nRf);
                 U.correctBoundaryConditions();
 
                 if (cellRho)
@@ -191,10 +214,15 @@
             if (pimple.finalNonOrthogonalIter())
             {
                 phi = phiHbyA - pEqn.flux()/nf;
+                // Flow-rate controlled bores: the flux this p gave
+                bpm::boreholeFlowRateFvPatchScalarField::solved
+                (
+                    p, nf*(phi - phiSkeleton)
+                );
 
                 p.relax();
 
-                U = HbyA + (rTU & (n*g - n*fvc::grad(p)/rhoM));
+                U = HbyA + cellReconstruct(phiForcesT - pEqn.flux()/nf);
                 U.correctBoundaryConditions();
             }
         }
