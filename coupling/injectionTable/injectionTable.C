@@ -53,6 +53,24 @@ namespace
 
         return patchi;
     }
+
+    // `endAfterBreaks N` of the injection dictionary: 0 (off) when absent
+    Foam::label injectionEndAfterBreaks(const Foam::dictionary& couplingDict)
+    {
+        using namespace Foam;
+
+        const dictionary* dictPtr = couplingDict.findDict("injection");
+        label n = 0;
+        if (dictPtr && dictPtr->readIfPresent("endAfterBreaks", n) && n < 1)
+        {
+            FatalIOErrorInFunction(*dictPtr)
+                << "Entry 'endAfterBreaks' in dictionary " << dictPtr->name()
+                << " has value " << n << "; expected a count >= 1 (or no"
+                << " entry: run to endTime)"
+                << exit(FatalIOError);
+        }
+        return n;
+    }
 }
 
 
@@ -105,7 +123,10 @@ Foam::bpm::injectionTable::injectionTable
     patchi_(patchi),
     initiationCell_(-1),
     initiationFound_(false),
-    nScanned_(0)
+    nScanned_(0),
+    endAfterBreaks_(0),
+    nCounted_(0),
+    nInjectionBreaks_(0)
 {
     writeFileHeader();
 }
@@ -118,7 +139,14 @@ Foam::bpm::injectionTable::injectionTable
 )
 :
     injectionTable(mesh, injectionPatch(couplingDict, mesh))
-{}
+{
+    endAfterBreaks_ = injectionEndAfterBreaks(couplingDict);
+    if (endAfterBreaks_ > 0 && !active())
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "endAfterBreaks needs the injection patch" << exit(FatalIOError);
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -195,6 +223,29 @@ Foam::scalar Foam::bpm::injectionTable::initiationPressure
         initiationCell_ >= 0 ? p[initiationCell_] : scalar(0),
         sumOp<scalar>()
     );
+}
+
+
+Foam::label Foam::bpm::injectionTable::injectionBreaks
+(
+    const dem::World& world
+)
+{
+    const auto& breaks = world.breaks();
+    for (; nCounted_ < breaks.size(); ++nCounted_)
+    {
+        if (breaks[nCounted_].pressure > 0)
+        {
+            ++nInjectionBreaks_;
+        }
+    }
+    return nInjectionBreaks_;
+}
+
+
+bool Foam::bpm::injectionTable::endNow(const dem::World& world)
+{
+    return endAfterBreaks_ > 0 && injectionBreaks(world) >= endAfterBreaks_;
 }
 
 

@@ -32,6 +32,8 @@ Description
     injection
     {
         patch   borehole;   // the patch whose p is the injection pressure
+        endAfterBreaks 2000; // optional: write and end once the injection
+                             // has broken this many bonds (past breakdown)
     }
     \endverbatim
     Without it nothing is written. A patch that is not in the mesh is a
@@ -81,6 +83,14 @@ class injectionTable
         //- Break events looked at so far
         std::size_t nScanned_;
 
+        //- endAfterBreaks (0: off)
+        label endAfterBreaks_;
+
+        //- Break events counted so far, and those of the injection among
+        //  them (recorded with a borehole pressure above 0)
+        std::size_t nCounted_;
+        label nInjectionBreaks_;
+
 
     // Private Member Functions
 
@@ -123,6 +133,15 @@ public:
             const volScalarField& p,
             const dem::World& world
         );
+
+        //- The injection's breaks so far (break events recorded with a
+        //  borehole pressure above 0; the DEM's break log, so the same on
+        //  restart)
+        label injectionBreaks(const dem::World& world);
+
+        //- Has the injection broken endAfterBreaks bonds (the run then ends
+        //  at this step, written)?
+        bool endNow(const dem::World& world);
 
         //- One row at the current time
         void write

@@ -39,13 +39,15 @@ Foam::bpm::permeabilityModels::bondedRock::bondedRock
     km_(readCoeff("permeability", true)),
     residualAperture_(readCoeff("residualAperture", false)),
     intactFraction_(readCoeff("intactFraction", true, 0.5, 1)),
-    mobilityScale_(readCoeff("mobilityScale", true, 1))
+    mobilityScale_(readCoeff("mobilityScale", true, 1)),
+    fractureFlow_(coeffs_.getOrDefault<bool>("fractureFlow", true))
 {
     k_.writeOpt() = IOobject::AUTO_WRITE;
 
     Info<< "    bondedRock: k_m " << km_ << " m^2, residual aperture "
         << residualAperture_ << " m, intact fraction " << intactFraction_
-        << ", mobility scale " << mobilityScale_ << endl;
+        << ", mobility scale " << mobilityScale_
+        << (fractureFlow_ ? "" : ", no fracture flow") << endl;
 }
 
 
@@ -112,6 +114,23 @@ void Foam::bpm::permeabilityModels::bondedRock::update
     symmTensorField kFrac(nCells, Zero);
     for (const labelPair& b : bonds.broken())
     {
+        if (!fractureFlow_)
+        {
+            // Still counted as broken ends below (the matrix law), without
+            // the cubic law
+            for (const label end : {b.first(), b.second()})
+            {
+                if (end >= nWeighted)
+                {
+                    continue;
+                }
+                for (label k = weights.begin(end); k < weights.end(end); ++k)
+                {
+                    brokenEnds[weights.cell(k)] += weights.weight(k);
+                }
+            }
+            continue;
+        }
         const label i = b.first(), j = b.second();
         const vector delta = x[j] - x[i];
         const scalar dist = mag(delta);

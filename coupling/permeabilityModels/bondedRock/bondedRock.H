@@ -44,6 +44,7 @@ Usage
         residualAperture    1e-6;   // w_r [m], >= 0
         intactFraction      0.5;    // f_c, (0, 1]
         mobilityScale       1;      // S, > 0
+        fractureFlow        yes;    // broken bonds conduct
     }
     forceModels         (pressureGradient);
     \endverbatim
@@ -54,6 +55,7 @@ Usage
         residualAperture | closed-crack aperture [m], >= 0  | yes      |
         intactFraction   | f_c, (0, 1]                      | no       | 0.5
         mobilityScale    | fluid-time scale S, > 0          | no       | 1
+        fractureFlow     | broken bonds conduct (cubic law) | no       | yes
     \endtable
 
     Writes kPerm (the permeability tensor [m^2]) at write times.
@@ -98,6 +100,10 @@ class bondedRock
 
         //- Mobility (fluid-time) scale S
         const scalar mobilityScale_;
+
+        //- Do broken bonds conduct (the cubic law)? Off: the impermeable
+        //  limit of the benchmark (the bore pressure loads the bore wall)
+        const bool fractureFlow_;
 
 
 public:
