@@ -52,6 +52,8 @@
 
 #include <algorithm>
 
+#include <cmath>
+
 namespace bpm
 {
 namespace correlations
@@ -107,6 +109,90 @@ inline double facetArea(double RA, double RB)
 inline double facetPermeability(double area, double w, double cellVolume)
 {
     return area*w*w*w/(12.0*cellVolume);
+}
+
+//- Eigen-decomposition of a symmetric 3x3 tensor by cyclic Jacobi
+//  rotations: t = sum_i value[i] axis[i] axis[i]^T, axes orthonormal.
+//  Used for the cell permeability k = k_mat I + k_frac, whose eigenvalues
+//  span 1e-22 to 1e-10 m^2 across and along a crack: a cofactor inverse of
+//  k (or of A I + K/rho) cancels to zero there, while the rotations keep
+//  each eigenvalue to ~1e-16 of the largest (tested).
+//  t: xx xy xz yy yz zz.
+struct SymmEigen
+{
+    double value[3];
+    double axis[3][3];   // axis[i] is the unit eigenvector of value[i]
+};
+
+inline SymmEigen symmEigen(const double t[6])
+{
+    double a[3][3] =
+    {
+        {t[0], t[1], t[2]},
+        {t[1], t[3], t[4]},
+        {t[2], t[4], t[5]}
+    };
+    double v[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (int sweep = 0; sweep < 50; ++sweep)
+    {
+        const double off =
+            a[0][1]*a[0][1] + a[0][2]*a[0][2] + a[1][2]*a[1][2];
+        const double diag =
+            a[0][0]*a[0][0] + a[1][1]*a[1][1] + a[2][2]*a[2][2];
+        if (off <= 1e-36*diag || off == 0)
+        {
+            break;
+        }
+        for (int p = 0; p < 2; ++p)
+        {
+            for (int q = p + 1; q < 3; ++q)
+            {
+                if (a[p][q] == 0)
+                {
+                    continue;
+                }
+                // The rotation that zeroes a[p][q] (Golub and Van Loan,
+                // Algorithm 8.4.1)
+                const double theta = (a[q][q] - a[p][p])/(2*a[p][q]);
+                // (for |theta| > 1e150, theta^2 would overflow: t = 1/(2 theta))
+                const double tt =
+                    std::abs(theta) > 1e150
+                  ? 0.5/theta
+                  : (theta >= 0 ? 1.0 : -1.0)
+                   /(std::abs(theta) + std::sqrt(theta*theta + 1));
+                const double c = 1/std::sqrt(tt*tt + 1);
+                const double sn = tt*c;
+                for (int k = 0; k < 3; ++k)
+                {
+                    const double akp = a[k][p], akq = a[k][q];
+                    a[k][p] = c*akp - sn*akq;
+                    a[k][q] = sn*akp + c*akq;
+                }
+                for (int k = 0; k < 3; ++k)
+                {
+                    const double apk = a[p][k], aqk = a[q][k];
+                    a[p][k] = c*apk - sn*aqk;
+                    a[q][k] = sn*apk + c*aqk;
+                }
+                for (int k = 0; k < 3; ++k)
+                {
+                    const double vkp = v[k][p], vkq = v[k][q];
+                    v[k][p] = c*vkp - sn*vkq;
+                    v[k][q] = sn*vkp + c*vkq;
+                }
+            }
+        }
+    }
+    SymmEigen e;
+    for (int i = 0; i < 3; ++i)
+    {
+        e.value[i] = a[i][i];
+        for (int k = 0; k < 3; ++k)
+        {
+            e.axis[i][k] = v[k][i];
+        }
+    }
+    return e;
 }
 
 } // namespace rockPermeability

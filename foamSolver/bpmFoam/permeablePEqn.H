@@ -1,8 +1,8 @@
 // Pressure with a permeability model's tensor resistance (permeableUEqn.H
 // made rTU), included by pEqn.H: the pressure equation of pEqn.H (and of
 // compressiblePEqn.H for c_f > 0) with the face coefficient
-// Dp = n_f (Sn & rTU_f & Sn)/rho (rTU_f the harmonic face value; its
-// normal component, a two-point flux: below),
+// Dp = n_f rTU_n/rho (rTU_n the harmonic mean of the two cells' normal
+// components Sn & rTU & Sn: a two-point flux, below),
 //     phi = phiHbyA - Dp |Sf| snGrad(p),
 // HbyA = rTU & (H + K Us/rho), and U reconstructed from the face fluxes,
 // U = HbyA + reconstruct(phi - flux(HbyA)).
@@ -25,11 +25,42 @@
 
     const volTensorField& rTU = trTU();
 
-    // On the faces the resistances add in series: rTU_f is the inverse of
-    // the interpolated AU = rTU^-1 (a harmonic mean), so that a face between
+    const surfaceVectorField Sn(mesh.Sf()/mesh.magSf());
+
+    // The face's normal conductance rTU_n = Sn & rTU_f & Sn, the two cells'
+    // normal components added in series (a weighted harmonic mean, the
+    // two-point transmissibility of reservoir simulators): a face between
     // tight rock and an open cell is as tight as the rock half of it
-    // (linear interpolation of rTU would make it as open as the open half)
-    const surfaceTensorField rTUf("rTUf", inv(fvc::interpolate(inv(rTU))));
+    // (a linear mean would make it as open as the open half). Boundary
+    // faces take their cell's.
+    surfaceScalarField rTUn
+    (
+        IOobject("rTUn", runTime.timeName(), mesh),
+        mesh,
+        dimensionedScalar(dimTime, Zero)
+    );
+    {
+        const labelUList& own = mesh.owner();
+        const labelUList& nei = mesh.neighbour();
+        const surfaceScalarField& w = mesh.weights();
+        forAll(rTUn, facei)
+        {
+            const vector& n = Sn[facei];
+            const scalar rP = n & rTU[own[facei]] & n;
+            const scalar rN = n & rTU[nei[facei]] & n;
+            rTUn[facei] = 1/(w[facei]/rP + (1 - w[facei])/rN);
+        }
+        forAll(rTUn.boundaryField(), patchi)
+        {
+            fvsPatchScalarField& pr = rTUn.boundaryFieldRef()[patchi];
+            const vectorField& pn = Sn.boundaryField()[patchi];
+            const labelUList& fc = mesh.boundary()[patchi].faceCells();
+            forAll(pr, i)
+            {
+                pr[i] = pn[i] & rTU[fc[i]] & pn[i];
+            }
+        }
+    }
 
     // A real fluid's density cell by cell, else the constant rho0
     const bool cellRho = fluid.variable();
@@ -46,22 +77,20 @@
     );
     const volScalarField& rhoM = tRhoM();
 
-    // The face's coefficient of the pressure laplacian: n_f times the
-    // normal component Sn & D & Sn of the tensor D = rTU_f/rho (a two-point
-    // flux, as reservoir simulators use). The tensor laplacian's
-    // anisotropic part ((D - (Sn & D & Sn) Sn Sn) & Sf) . grad(p) would be an
-    // explicit source: along an open crack that is not aligned with the
-    // faces the anisotropy is 1e5 and more, the explicit part unbounded,
-    // and it lifted the pore pressure of the crack's cells to several
-    // times the bore's within a few steps (doc/models/rockPermeability.md,
-    // Forces). The flux across a face is then driven by the pressure
-    // difference of its two cells alone: bounded by the boundary
-    // pressures, and exact where the cracks and the faces are aligned.
-    const surfaceVectorField Sn(mesh.Sf()/mesh.magSf());
+    // The face's coefficient of the pressure laplacian, n_f rTU_n/rho: a
+    // two-point flux. The tensor laplacian's anisotropic part
+    // ((D - (Sn & D & Sn) Sn Sn) & Sf) . grad(p) would be an explicit
+    // source: along an open crack that is not aligned with the faces the
+    // anisotropy is 1e5 and more, the explicit part unbounded, and it lifted
+    // the pore pressure of the crack's cells to several times the bore's
+    // within a few steps (doc/models/rockPermeability.md, Forces). The flux
+    // across a face is driven by the pressure difference of its two cells
+    // alone: bounded by the boundary pressures, and exact where the cracks
+    // and the faces are aligned.
     const surfaceScalarField Dp
     (
         "Dp",
-        nf*(Sn & (cellRho ? rTUf/fvc::interpolate(rhoM) : rTUf/rho) & Sn)
+        nf*(cellRho ? rTUn/fvc::interpolate(rhoM) : rTUn/rho)
     );
 
     volVectorField HbyA
@@ -79,7 +108,7 @@
     const surfaceScalarField phiForcesT
     (
         "phiForcesT",
-        (nf*(rTUf & g)) & mesh.Sf()
+        nf*rTUn*(g & mesh.Sf())
     );
 
     surfaceScalarField phiHbyA("phiHbyA", fvc::flux(HbyA));

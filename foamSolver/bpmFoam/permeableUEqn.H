@@ -34,10 +34,13 @@
 
     // A real fluid's density cell by cell (rhoField), else rho0
     const bool cellRho = fluid.variable();
+    // inv(A I + K/rho) from K's eigen-decomposition (the model's): a
+    // cofactor inverse cancels to zero (a floating-point exception) when K
+    // spans 1e6 and more between along and across a crack
     forAll(A, celli)
     {
         const scalar rhoc = cellRho ? rhoField[celli] : rho.value();
-        rTU[celli] = inv(A[celli]*tensor::I + tensor(Kperm[celli])/rhoc);
+        rTU[celli] = permeability->rTU(celli, A[celli], rhoc);
     }
     rTU.correctBoundaryConditions();
 

@@ -170,6 +170,8 @@ void Foam::bpm::permeabilityModels::bondedRock::update
         {
             K[c] = Zero;
             k[c] = Zero;
+            KAxes_[c] = tensor::I;
+            KValues_[c] = Zero;
             Us[c] = Zero;
             pumping[c] = 1;
             continue;
@@ -203,11 +205,30 @@ void Foam::bpm::permeabilityModels::bondedRock::update
             // No resistance of the matrix: nothing to invert
             K[c] = Zero;
             k[c] = Zero;
+            KAxes_[c] = tensor::I;
+            KValues_[c] = Zero;
             continue;
         }
 
-        k[c] = nc*nc*muc/Kmat*symmTensor::I + kFrac[c];
-        K[c] = nc*nc*muc/mobilityScale_*inv(k[c]);
+        // k = k_mat I + k_frac shares k_frac's axes; K = n^2 mu k^-1/S by
+        // the eigenvalues (k_frac's positive semi-definite ones clipped at
+        // 0 against round-off): no cofactor inverse of a tensor whose
+        // eigenvalues span 1e-22 to 1e-10 m^2
+        const scalar kmat = nc*nc*muc/Kmat;
+        const symmTensor& kf = kFrac[c];
+        const double t[6] = {kf.xx(), kf.xy(), kf.xz(), kf.yy(), kf.yz(), kf.zz()};
+        const auto eig = rp::symmEigen(t);
+        k[c] = kmat*symmTensor::I + kf;
+        K[c] = Zero;
+        for (direction i = 0; i < 3; ++i)
+        {
+            const vector ai(eig.axis[i][0], eig.axis[i][1], eig.axis[i][2]);
+            const scalar kappa =
+                nc*nc*muc/(mobilityScale_*(kmat + max(eig.value[i], 0.0)));
+            KAxes_[c].row(i, ai);
+            KValues_[c].component(i) = kappa;
+            K[c] += kappa*sqr(ai);
+        }
     }
 
     K_.correctBoundaryConditions();

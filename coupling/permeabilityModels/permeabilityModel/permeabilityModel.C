@@ -45,6 +45,8 @@ Foam::bpm::permeabilityModel::permeabilityModel
         dimensionedSymmTensor(dimDensity/dimTime, Zero),
         zeroGradientFvPatchSymmTensorField::typeName
     ),
+    KAxes_(mesh.nCells(), tensor::I),
+    KValues_(mesh.nCells(), Zero),
     k_
     (
         IOobject
@@ -88,6 +90,27 @@ Foam::bpm::permeabilityModel::permeabilityModel
         zeroGradientFvPatchScalarField::typeName
     )
 {}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+Foam::tensor Foam::bpm::permeabilityModel::rTU
+(
+    const label c,
+    const scalar A,
+    const scalar rho
+) const
+{
+    const tensor& a = KAxes_[c];
+    const vector& kappa = KValues_[c];
+    tensor r(Zero);
+    for (direction i = 0; i < 3; ++i)
+    {
+        const vector ai(a.row(i));
+        r += (ai*ai)/(A + kappa.component(i)/rho);
+    }
+    return r;
+}
 
 
 // * * * * * * * * * * * * Protected Member Functions  * * * * * * * * * * * //

@@ -91,6 +91,14 @@ protected:
         //- Resistance tensor K [kg/(m^3 s)]
         volSymmTensorField K_;
 
+        //- K's eigen-decomposition per cell, K = sum_i KValues_i a_i a_i
+        //  with a_i the rows of KAxes (identity and 0 where K = 0): the
+        //  solver inverts A I + K/rho from it (rTU), since a cofactor
+        //  inverse cancels to zero when K spans 1e6 and more between the
+        //  directions along and across a crack
+        tensorField KAxes_;
+        vectorField KValues_;
+
         //- Permeability tensor k = n^2 mu K^-1 of the cells with solid
         //  [m^2] (zero where there is none); written for paraFoam
         volSymmTensorField k_;
@@ -210,6 +218,10 @@ public:
         ) const;
 
         const volSymmTensorField& K() const { return K_; }
+
+        //- inv(A I + K/rho) of cell c, from K's eigen-decomposition
+        tensor rTU(const label c, const scalar A, const scalar rho) const;
+
         const volSymmTensorField& k() const { return k_; }
         const volVectorField& Us() const { return Us_; }
         const volScalarField& pumping() const { return pumping_; }
