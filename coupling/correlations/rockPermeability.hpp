@@ -147,18 +147,24 @@ inline SymmEigen symmEigen(const double t[6])
         {
             for (int q = p + 1; q < 3; ++q)
             {
-                if (a[p][q] == 0)
+                // An entry below 1e-18 of its diagonal is round-off: set
+                // to 0 (its rotation's theta would overflow, and the
+                // quotient below with it)
+                if
+                (
+                    std::abs(a[p][q])
+                 <= 1e-18*(std::abs(a[p][p]) + std::abs(a[q][q]))
+                )
                 {
+                    a[p][q] = a[q][p] = 0;
                     continue;
                 }
                 // The rotation that zeroes a[p][q] (Golub and Van Loan,
                 // Algorithm 8.4.1)
                 const double theta = (a[q][q] - a[p][p])/(2*a[p][q]);
-                // (for |theta| > 1e150, theta^2 would overflow: t = 1/(2 theta))
+                // (|theta| <= ~1e18 here: theta^2 does not overflow)
                 const double tt =
-                    std::abs(theta) > 1e150
-                  ? 0.5/theta
-                  : (theta >= 0 ? 1.0 : -1.0)
+                    (theta >= 0 ? 1.0 : -1.0)
                    /(std::abs(theta) + std::sqrt(theta*theta + 1));
                 const double c = 1/std::sqrt(tt*tt + 1);
                 const double sn = tt*c;

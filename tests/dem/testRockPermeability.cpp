@@ -121,11 +121,14 @@ TEST_CASE("rockPermeability: eigen-decomposition with a vanishing entry", "[unit
 {
     // xz = 1e-200 against diagonal entries of 1e-10 to 1e-22: after the
     // first rotation the angle's theta for (x, z) is ~1e190 and theta^2
-    // would overflow. With the floating-point traps on, as OpenFOAM sets
+    // would overflow; with xz = 1e-310 (denormal) the quotient for theta
+    // itself would. With the floating-point traps on, as OpenFOAM sets
     // them (FOAM_SIGFPE), an overflow stops the test with SIGFPE (it did
     // in bpmFoam). Checked: the trace, and the tensor rebuilt from the
     // decomposition, to 1e-13 of the largest entry
-    const double t[6] = {1e-10, 1e-13, 1e-200, 3e-12, 0, 1e-22};
+    for (const double small : {1e-200, 1e-310})
+    {
+    const double t[6] = {1e-10, 1e-13, small, 3e-12, 0, 1e-22};
     feclearexcept(FE_ALL_EXCEPT);
     const int traps = feenableexcept(FE_OVERFLOW | FE_DIVBYZERO | FE_INVALID);
     const auto r = rockPermeability::symmEigen(t);
@@ -146,4 +149,5 @@ TEST_CASE("rockPermeability: eigen-decomposition with a vanishing entry", "[unit
         worst = std::max(worst, std::abs(rebuilt - t[m]));
     }
     CHECK(worst < 1e-13*1e-10);
+    }
 }
