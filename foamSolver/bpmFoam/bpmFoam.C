@@ -46,7 +46,8 @@ Description
 Usage
     \b bpmFoam [OPTION]
 
-    Runs serial only for now: the DEM is not yet decomposed.
+    -parallel decomposes the fluid; the DEM is replicated on every
+    process (doc/decisions.md; issue 13 decomposes it).
 
     constant/couplingProperties (optional; see bpm::couplingProperties):
     \verbatim
