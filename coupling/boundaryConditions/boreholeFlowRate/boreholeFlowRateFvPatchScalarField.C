@@ -38,23 +38,8 @@ boreholeFlowRateFvPatchScalarField
 :
     fixedValueFvPatchScalarField(p, iF),
     flowRate_(),
-    volume_(1),
-    compressibility_(1),
-    DpName_("Dp"),
-    nName_("n"),
-    phiName_("phi"),
-    pOld_(0),
-    pBore_(0),
-    timeIndex_(-1),
-    restarted_(true),
-    qLast_(0),
-    slope_(0),
-    pSolved_(0),
-    FSolved_(0),
-    nSolved_(0),
-    everSolved_(false),
-    pStart_(0),
-    FStart_(0)
+    params_{1, 1, "Dp", "n", "phi"},
+    state_()
 {}
 
 
@@ -68,36 +53,27 @@ boreholeFlowRateFvPatchScalarField
 :
     fixedValueFvPatchScalarField(p, iF, dict, false),
     flowRate_(Function1<scalar>::New("flowRate", dict)),
-    volume_(readPositive(dict, "volume")),
-    compressibility_(readPositive(dict, "compressibility")),
-    DpName_(dict.getOrDefault<word>("Dp", "Dp")),
-    nName_(dict.getOrDefault<word>("n", "n")),
-    phiName_(dict.getOrDefault<word>("phi", "phi")),
-    pOld_(0),
-    pBore_(0),
-    timeIndex_(db().time().timeIndex()),
-    restarted_(true),
-    qLast_(0),
-    slope_(0),
-    pSolved_(0),
-    FSolved_(0),
-    nSolved_(0),
-    everSolved_(false),
-    pStart_(0),
-    FStart_(0)
+    params_
+    {
+        readPositive(dict, "volume"),
+        readPositive(dict, "compressibility"),
+        dict.getOrDefault<word>("Dp", "Dp"),
+        dict.getOrDefault<word>("n", "n"),
+        dict.getOrDefault<word>("phi", "phi")
+    },
+    state_()
 {
-    // p_b: the area-weighted mean of the value given (uniform in a case
-    // that starts or restarts from this condition's own write)
+    // p_b: the area-weighted mean of the value given; on a restart the
+    // bore's own pressure from its volume balance, written with the value
+    // (it differs from the value by the last corrector's residual)
     const scalarField value("value", dict, p.size());
     const scalar area = gSum(p.magSf());
-    pBore_ = area > 0 ? gSum(value*p.magSf())/area : 0;
-    // A restart: the bore's own pressure from its volume balance, written
-    // with the value (it differs from the value by the last corrector's
-    // residual)
-    pBore_ = dict.getOrDefault<scalar>("storedPressure", pBore_);
-    pOld_ = pBore_;
-    slope_ = dict.getOrDefault<scalar>("conductance", 0);
-    fvPatchScalarField::operator=(pBore_);
+    state_.pBore = area > 0 ? gSum(value*p.magSf())/area : 0;
+    state_.pBore = dict.getOrDefault<scalar>("storedPressure", state_.pBore);
+    state_.pOld = state_.pBore;
+    state_.slope = dict.getOrDefault<scalar>("conductance", 0);
+    state_.timeIndex = db().time().timeIndex();
+    fvPatchScalarField::operator=(state_.pBore);
 }
 
 
@@ -112,23 +88,8 @@ boreholeFlowRateFvPatchScalarField
 :
     fixedValueFvPatchScalarField(ptf, p, iF, mapper),
     flowRate_(ptf.flowRate_.clone()),
-    volume_(ptf.volume_),
-    compressibility_(ptf.compressibility_),
-    DpName_(ptf.DpName_),
-    nName_(ptf.nName_),
-    phiName_(ptf.phiName_),
-    pOld_(ptf.pOld_),
-    pBore_(ptf.pBore_),
-    timeIndex_(ptf.timeIndex_),
-    restarted_(ptf.restarted_),
-    qLast_(ptf.qLast_),
-    slope_(ptf.slope_),
-    pSolved_(ptf.pSolved_),
-    FSolved_(ptf.FSolved_),
-    nSolved_(ptf.nSolved_),
-    everSolved_(ptf.everSolved_),
-    pStart_(ptf.pStart_),
-    FStart_(ptf.FStart_)
+    params_(ptf.params_),
+    state_(ptf.state_)
 {}
 
 
@@ -140,23 +101,8 @@ boreholeFlowRateFvPatchScalarField
 :
     fixedValueFvPatchScalarField(ptf),
     flowRate_(ptf.flowRate_.clone()),
-    volume_(ptf.volume_),
-    compressibility_(ptf.compressibility_),
-    DpName_(ptf.DpName_),
-    nName_(ptf.nName_),
-    phiName_(ptf.phiName_),
-    pOld_(ptf.pOld_),
-    pBore_(ptf.pBore_),
-    timeIndex_(ptf.timeIndex_),
-    restarted_(ptf.restarted_),
-    qLast_(ptf.qLast_),
-    slope_(ptf.slope_),
-    pSolved_(ptf.pSolved_),
-    FSolved_(ptf.FSolved_),
-    nSolved_(ptf.nSolved_),
-    everSolved_(ptf.everSolved_),
-    pStart_(ptf.pStart_),
-    FStart_(ptf.FStart_)
+    params_(ptf.params_),
+    state_(ptf.state_)
 {}
 
 
@@ -169,23 +115,8 @@ boreholeFlowRateFvPatchScalarField
 :
     fixedValueFvPatchScalarField(ptf, iF),
     flowRate_(ptf.flowRate_.clone()),
-    volume_(ptf.volume_),
-    compressibility_(ptf.compressibility_),
-    DpName_(ptf.DpName_),
-    nName_(ptf.nName_),
-    phiName_(ptf.phiName_),
-    pOld_(ptf.pOld_),
-    pBore_(ptf.pBore_),
-    timeIndex_(ptf.timeIndex_),
-    restarted_(ptf.restarted_),
-    qLast_(ptf.qLast_),
-    slope_(ptf.slope_),
-    pSolved_(ptf.pSolved_),
-    FSolved_(ptf.FSolved_),
-    nSolved_(ptf.nSolved_),
-    everSolved_(ptf.everSolved_),
-    pStart_(ptf.pStart_),
-    FStart_(ptf.FStart_)
+    params_(ptf.params_),
+    state_(ptf.state_)
 {}
 
 
@@ -202,16 +133,16 @@ Foam::bpm::boreholeFlowRateFvPatchScalarField::outflow() const
 {
     if
     (
-        !db().foundObject<surfaceScalarField>(phiName_)
-     || !db().foundObject<volScalarField>(nName_)
+        !db().foundObject<surfaceScalarField>(params_.phiName)
+     || !db().foundObject<volScalarField>(params_.nName)
     )
     {
         return 0;
     }
     const fvsPatchScalarField& phi =
-        patch().lookupPatchField<surfaceScalarField, scalar>(phiName_);
+        patch().lookupPatchField<surfaceScalarField, scalar>(params_.phiName);
     const fvPatchScalarField& n =
-        patch().lookupPatchField<volScalarField, scalar>(nName_);
+        patch().lookupPatchField<volScalarField, scalar>(params_.nName);
     // phi points out of the fluid domain, into the bore
     return -gSum(n*phi);
 }
@@ -220,20 +151,20 @@ Foam::bpm::boreholeFlowRateFvPatchScalarField::outflow() const
 Foam::scalar
 Foam::bpm::boreholeFlowRateFvPatchScalarField::storedPressure() const
 {
-    // Just after a start or restart the step has not been solved: p_b is
-    // the stored value read
-    if (restarted_ || timeIndex_ < 0)
+    // Just after a start or restart nothing has been solved: p_b is the
+    // value read
+    if (state_.nSolved == 0)
     {
-        return pBore_;
+        return state_.pBore;
     }
 
     // The lagged cells of the last corrector leave the imposed p_b off the
     // bore's balance by the corrector's residual; the balance with the
     // fluid's own flux out (n_f phi on the patch) keeps the bore's volume
     // exact: C (p - p^o)/dt = Q - Q_out
-    const scalar C = volume_*compressibility_;
+    const scalar C = params_.volume*params_.compressibility;
     const scalar dt = db().time().deltaTValue();
-    return pOld_ + dt*(qLast_ - (nSolved_ > 0 ? FSolved_ : outflow()))/C;
+    return state_.pOld + dt*(state_.qLast - state_.FSolved)/C;
 }
 
 
@@ -245,22 +176,21 @@ void Foam::bpm::boreholeFlowRateFvPatchScalarField::updateCoeffs()
     }
 
     const Time& time = db().time();
-    if (time.timeIndex() != timeIndex_)
+    if (time.timeIndex() != state_.timeIndex)
     {
         // A new time step: the bore's old pressure is the one its volume
         // balance gives for the last step with the flux that left it
-        pOld_ = storedPressure();
-        pStart_ = everSolved_ ? pSolved_ : pBore_;
-        FStart_ = everSolved_ ? FSolved_ : outflow();
-        timeIndex_ = time.timeIndex();
-        restarted_ = false;
-        nSolved_ = 0;
+        state_.pOld = storedPressure();
+        state_.pStart = state_.everSolved ? state_.pSolved : state_.pBore;
+        state_.FStart = state_.everSolved ? state_.FSolved : outflow();
+        state_.timeIndex = time.timeIndex();
+        state_.nSolved = 0;
     }
 
-    const scalar C = volume_*compressibility_;
+    const scalar C = params_.volume*params_.compressibility;
     const scalar dt = time.deltaTValue();
     const scalar Q = flowRate();
-    qLast_ = Q;
+    state_.qLast = Q;
 
     // The bore's balance f(p_b) = C (p_b - p^o)/dt + F(p_b) - Q = 0, F the
     // volume rate out of the bore that the pressure equation gives for p_b:
@@ -271,40 +201,40 @@ void Foam::bpm::boreholeFlowRateFvPatchScalarField::updateCoeffs()
     // solves, the slope of the last step, and at the start the faces'
     // two-point coefficients sum T_f (an upper bound: the cells' pressure
     // follows the bore's)
-    scalar pRef = pBore_;
+    scalar pRef = state_.pBore;
     scalar FRef = outflow();
-    if (everSolved_)
+    if (state_.everSolved)
     {
         // This step's latest solve, or the last step's final one
-        pRef = pSolved_;
-        FRef = FSolved_;
+        pRef = state_.pSolved;
+        FRef = state_.FSolved;
     }
 
-    scalar G = slope_;
-    if (!(G > 0) && db().foundObject<surfaceScalarField>(DpName_))
+    scalar G = state_.slope;
+    if (!(G > 0) && db().foundObject<surfaceScalarField>(params_.DpName))
     {
         const fvsPatchScalarField& Dp =
-            patch().lookupPatchField<surfaceScalarField, scalar>(DpName_);
+            patch().lookupPatchField<surfaceScalarField, scalar>(params_.DpName);
         const fvPatchScalarField& n =
-            patch().lookupPatchField<volScalarField, scalar>(nName_);
+            patch().lookupPatchField<volScalarField, scalar>(params_.nName);
         G = gSum(n*Dp*patch().magSf()*patch().deltaCoeffs());
     }
     G = max(G, scalar(0));
 
-    pBore_ = pRef + (Q - C*(pRef - pOld_)/dt - FRef)/(C/dt + G);
+    state_.pBore = pRef + (Q - C*(pRef - state_.pOld)/dt - FRef)/(C/dt + G);
 
-    if (!std::isfinite(pBore_))
+    if (!std::isfinite(state_.pBore))
     {
         FatalErrorInFunction
             << "boreholeFlowRate on patch " << patch().name()
             << " of field " << internalField().name()
             << ": the bore pressure is not finite at t = "
             << time.timeName() << " (flowRate " << Q << ", volume "
-            << volume_ << ", compressibility " << compressibility_ << ")"
+            << params_.volume << ", compressibility " << params_.compressibility << ")"
             << exit(FatalError);
     }
 
-    fvPatchScalarField::operator==(pBore_);
+    fvPatchScalarField::operator==(state_.pBore);
 
     fixedValueFvPatchScalarField::updateCoeffs();
 }
@@ -314,22 +244,22 @@ void Foam::bpm::boreholeFlowRateFvPatchScalarField::solved(const scalar F)
 {
     // The secant against the step's previous solve; before any slope is
     // known (the first step), against the state the step started from
-    const bool secant = nSolved_ > 0 || !(slope_ > 0);
-    const scalar p0 = nSolved_ > 0 ? pSolved_ : pStart_;
-    const scalar F0 = nSolved_ > 0 ? FSolved_ : FStart_;
-    const scalar dp = pBore_ - p0;
-    if (secant && mag(dp) > 1e-9*max(mag(pBore_), mag(p0)))
+    const bool secant = state_.nSolved > 0 || !(state_.slope > 0);
+    const scalar p0 = state_.nSolved > 0 ? state_.pSolved : state_.pStart;
+    const scalar F0 = state_.nSolved > 0 ? state_.FSolved : state_.FStart;
+    const scalar dp = state_.pBore - p0;
+    if (secant && mag(dp) > 1e-9*max(mag(state_.pBore), mag(p0)))
     {
         const scalar G = (F - F0)/dp;
         if (G > 0 && std::isfinite(G))
         {
-            slope_ = G;
+            state_.slope = G;
         }
     }
-    pSolved_ = pBore_;
-    FSolved_ = F;
-    ++nSolved_;
-    everSolved_ = true;
+    state_.pSolved = state_.pBore;
+    state_.FSolved = F;
+    ++state_.nSolved;
+    state_.everSolved = true;
 }
 
 
@@ -358,13 +288,13 @@ void Foam::bpm::boreholeFlowRateFvPatchScalarField::write(Ostream& os) const
 {
     fvPatchScalarField::write(os);
     flowRate_->writeData(os);
-    os.writeEntry("volume", volume_);
-    os.writeEntry("compressibility", compressibility_);
-    os.writeEntryIfDifferent<word>("Dp", "Dp", DpName_);
-    os.writeEntryIfDifferent<word>("n", "n", nName_);
-    os.writeEntryIfDifferent<word>("phi", "phi", phiName_);
+    os.writeEntry("volume", params_.volume);
+    os.writeEntry("compressibility", params_.compressibility);
+    os.writeEntryIfDifferent<word>("Dp", "Dp", params_.DpName);
+    os.writeEntryIfDifferent<word>("n", "n", params_.nName);
+    os.writeEntryIfDifferent<word>("phi", "phi", params_.phiName);
     os.writeEntry("storedPressure", storedPressure());
-    os.writeEntry("conductance", slope_);
+    os.writeEntry("conductance", state_.slope);
     writeEntry("value", os);
 }
 

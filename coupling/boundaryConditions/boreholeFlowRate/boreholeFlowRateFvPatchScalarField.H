@@ -12,24 +12,23 @@ Description
 
         V_b c_b dp_b/dt = Q(t) - sum_f T_f (p_b - p_f,cell)
 
-    with T_f = n_f Dp_f |S_f| delta_f the pressure equation's two-point
-    coefficient of the face (bpmFoam's Dp: the volume flux of the fluid
-    per pressure difference, the field named by `Dp`, n_f the void
-    fraction of the face). It is solved implicitly in p_b against the
-    cells' latest pressures each time the pressure equation is assembled,
+    with F(p_b) the volume rate from the bore into the cells, the fluid's
+    flux through the patch of the pressure equation just solved (bpmFoam's
+    pressure equations call solved() after each solve). F is linear in p_b
+    for a given pressure matrix, so each update is one Newton step from the
+    latest solve (p_ref, F_ref),
 
-        p_b = (C p_b^o/dt + Q + sum T_f p_c)/(C/dt + sum T_f),  C = V_b c_b,
+        p_b = p_ref + (Q - C (p_ref - p_b^o)/dt - F_ref)/(C/dt + G),
 
-    so that the bore's balance converges with the correctors and stays
-    stable when a fracture opens and sum T_f grows by orders of magnitude
-    (an explicit update would need dt < C/sum T_f, ~1e-6 s then). Before
-    the pressure equation has been assembled once (no `Dp` yet) the bore is
-    sealed: p_b = p_b^o + Q dt/C.
-
-    The explicit part of the face flux (the skeleton-relative phiHbyA) is
-    not in T_f: in rock it is zero (permeablePEqn.H); in a pack or open
-    fluid at the bore wall the balance is then that of the pressure-driven
-    flux alone.
+    C = V_b c_b, with G = dF/dp_b the secant of the last two solves (in the
+    first step against the state it started from; before any solve, the
+    faces' two-point coefficients sum n_f Dp_f |S_f| delta_f). Implicit, so
+    stable when a fracture opens and G grows by orders of magnitude (an
+    explicit update would need dt < C/G, ~1e-6 s then). p_b^o of a step is
+    the bore's own volume balance with the flux that left it in the step
+    before, so the injected volume is exact whatever the correctors'
+    convergence; it and G are written (storedPressure, conductance) for a
+    restart.
 
     With a permeability model's mobilityScale S the simulated time runs S
     times faster than the physical one: Q here is the simulated rate, S
@@ -48,8 +47,8 @@ Usage
     }
     \endverbatim
 
-    Optional: `Dp` (default Dp) and `n` (default n), the names of the face
-    coefficient and of the void fraction. A missing or non-positive
+    Optional: `Dp`, `n` and `phi` (defaults Dp, n, phi), the names of the
+    face coefficient, the void fraction and the face flux. A missing or non-positive
     `volume` or `compressibility` stops with an error naming the field
     file and the keyword.
 
@@ -79,47 +78,51 @@ class boreholeFlowRateFvPatchScalarField
         //- Q(t), the volume rate into the bore [m^3/s]
         autoPtr<Function1<scalar>> flowRate_;
 
-        //- V_b [m^3]
-        scalar volume_;
+        //- The bore's constants
+        struct Parameters
+        {
+            //- V_b [m^3] and c_b [1/Pa]
+            scalar volume;
+            scalar compressibility;
 
-        //- c_b [1/Pa]
-        scalar compressibility_;
+            //- Names of the face coefficient, the void fraction and the
+            //  face flux
+            word DpName;
+            word nName;
+            word phiName;
+        } params_;
 
-        //- Names of the face coefficient and of the void fraction
-        word DpName_;
-        word nName_;
-        word phiName_;
+        //- The bore's state between updates and solves
+        struct State
+        {
+            //- p_b at the end of the last completed time step (its volume
+            //  balance's), and of the latest update
+            scalar pOld = 0;
+            scalar pBore = 0;
 
-        //- p_b at the end of the last completed time step
-        scalar pOld_;
+            //- The time index of pOld
+            label timeIndex = -1;
 
-        //- p_b of the latest update
-        scalar pBore_;
+            //- Q of the latest update (the step being solved) [m^3/s]
+            scalar qLast = 0;
 
-        //- The time index of pOld_
-        label timeIndex_;
+            //- G = dF/dp_b, the conductance the bore sees [m^3/(Pa s)]:
+            //  the secant of the last two solves (0: not known yet)
+            scalar slope = 0;
 
-        //- True from a (re)start until the first new time step
-        bool restarted_;
+            //- p_b and F of the latest solve, and how many in this step
+            //  (0 from a start or restart until the first solve)
+            scalar pSolved = 0;
+            scalar FSolved = 0;
+            label nSolved = 0;
 
-        //- Q of the latest update (the step being solved) [m^3/s]
-        scalar qLast_;
+            //- A solve has been recorded since the (re)start
+            bool everSolved = false;
 
-        //- G = dF/dp_b, the conductance the bore sees [m^3/(Pa s)]: the
-        //  secant of the last two solves (0: not known yet)
-        scalar slope_;
-
-        //- p_b and F of the latest solve in this time step, and how many
-        scalar pSolved_;
-        scalar FSolved_;
-        label nSolved_;
-
-        //- A solve has been recorded since the (re)start
-        bool everSolved_;
-
-        //- p_b and F the time step started from
-        scalar pStart_;
-        scalar FStart_;
+            //- p_b and F the time step started from
+            scalar pStart = 0;
+            scalar FStart = 0;
+        } state_;
 
         //- The volume rate out of the bore into the cells, sum n_f phi
         //  (0 before the fluxes exist)
@@ -197,7 +200,7 @@ public:
         //- The bore pressure p_b [Pa]
         scalar boreholePressure() const
         {
-            return pBore_;
+            return state_.pBore;
         }
 
         //- The pump's rate now [m^3/s]
