@@ -64,6 +64,27 @@ TEST_CASE("rockPermeability: a lattice plane's facets make the cubic law", "[uni
     CHECK(k == Approx(w*w*w/(12*s)).epsilon(1e-12));
 }
 
+namespace
+{
+// Largest |sum_k value_k axis_k,i axis_k,j - t_ij| over the six entries
+double rebuildError(const rockPermeability::SymmEigen& r, const double t[6])
+{
+    const int ij[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+    double worst = 0;
+    for (int m = 0; m < 6; ++m)
+    {
+        const int i = ij[m][0], j = ij[m][1];
+        double rebuilt = 0;
+        for (int k = 0; k < 3; ++k)
+        {
+            rebuilt += r.value[k]*r.axis[k][i]*r.axis[k][j];
+        }
+        worst = std::max(worst, std::abs(rebuilt - t[m]));
+    }
+    return worst;
+}
+}
+
 TEST_CASE("rockPermeability: eigen-decomposition of a crack cell's k", "[unit][correlations]")
 {
     // k = k_m I + w (I - e e): a crack of conductivity 1e-10 m^2 along a
@@ -98,17 +119,7 @@ TEST_CASE("rockPermeability: eigen-decomposition of a crack cell's k", "[unit][c
             CHECK(dot == Approx(i == j ? 1.0 : 0.0).margin(1e-14));
         }
     }
-    double worst = 0;
-    for (int m = 0; m < 6; ++m)
-    {
-        const int i = ij[m][0], j = ij[m][1];
-        double rebuilt = 0;
-        for (int k = 0; k < 3; ++k)
-        {
-            rebuilt += r.value[k]*r.axis[k][i]*r.axis[k][j];
-        }
-        worst = std::max(worst, std::abs(rebuilt - t[m]));
-    }
+    const double worst = rebuildError(r, t);
     INFO("worst " << worst);
     CHECK(worst < 1e-13*kf);   // measured 1.1e-14: ~50 ulps of the largest entry
     // The across axis is e (either sign)
@@ -136,18 +147,7 @@ TEST_CASE("rockPermeability: eigen-decomposition with a vanishing entry", "[unit
     if (traps > 0) feenableexcept(traps);
     CHECK(r.value[0] + r.value[1] + r.value[2]
           == Approx(1e-10 + 3e-12 + 1e-22).epsilon(1e-14));
-    const int ij[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
-    double worst = 0;
-    for (int m = 0; m < 6; ++m)
-    {
-        const int i = ij[m][0], j = ij[m][1];
-        double rebuilt = 0;
-        for (int k = 0; k < 3; ++k)
-        {
-            rebuilt += r.value[k]*r.axis[k][i]*r.axis[k][j];
-        }
-        worst = std::max(worst, std::abs(rebuilt - t[m]));
-    }
+    const double worst = rebuildError(r, t);
     CHECK(worst < 1e-13*1e-10);
     }
 }

@@ -114,35 +114,23 @@ void Foam::bpm::permeabilityModels::bondedRock::update
     symmTensorField kFrac(nCells, Zero);
     for (const labelPair& b : bonds.broken())
     {
-        if (!fractureFlow_)
-        {
-            // Still counted as broken ends below (the matrix law), without
-            // the cubic law
-            for (const label end : {b.first(), b.second()})
-            {
-                if (end >= nWeighted)
-                {
-                    continue;
-                }
-                for (label k = weights.begin(end); k < weights.end(end); ++k)
-                {
-                    brokenEnds[weights.cell(k)] += weights.weight(k);
-                }
-            }
-            continue;
-        }
         const label i = b.first(), j = b.second();
+
+        // The facet normal to the bond (not with fractureFlow off, or for
+        // coincident particles): its aperture, area and plane
         const vector delta = x[j] - x[i];
         const scalar dist = mag(delta);
-        if (dist < VSMALL)
+        const bool conducts = fractureFlow_ && dist >= VSMALL;
+        scalar w = 0, a = 0;
+        symmTensor plane(Zero);
+        if (conducts)
         {
-            continue;
+            const scalar RA = 0.5*d[i], RB = 0.5*d[j];
+            w = rp::aperture(dist, RA, RB, residualAperture_);
+            a = rp::facetArea(RA, RB);
+            plane = symmTensor::I - sqr(delta/dist);
         }
-        const vector e = delta/dist;
-        const scalar RA = 0.5*d[i], RB = 0.5*d[j];
-        const scalar w = rp::aperture(dist, RA, RB, residualAperture_);
-        const scalar a = rp::facetArea(RA, RB);
-        const symmTensor plane = symmTensor::I - sqr(e);
+
         for (const label end : {i, j})
         {
             if (end >= nWeighted)
@@ -152,9 +140,12 @@ void Foam::bpm::permeabilityModels::bondedRock::update
             for (label k = weights.begin(end); k < weights.end(end); ++k)
             {
                 const label c = weights.cell(k);
-                const scalar share = 0.5*weights.weight(k);
                 brokenEnds[c] += weights.weight(k);
-                kFrac[c] += share*rp::facetPermeability(a, w, Vc[c])*plane;
+                if (conducts)
+                {
+                    kFrac[c] += 0.5*weights.weight(k)
+                       *rp::facetPermeability(a, w, Vc[c])*plane;
+                }
             }
         }
     }
