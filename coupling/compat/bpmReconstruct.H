@@ -20,11 +20,16 @@ Description
     tutorial (the reconstruction of a uniform field off by 5.4 % in one
     cell, an interstitial velocity of 47 m/s where Darcy's law gives
     0.02 m/s), while the same formula written out here is exact to
-    round-off on every cell. The failure depended on the build (extra code
-    elsewhere in the solver made it disappear), which points at the tmp
-    re-use in inv(tmp<volTensorField>) rather than at the formula; the root
-    cause was not found. On the uniform hex meshes of the other cases both
-    agree.
+    round-off on every cell. The cause (found 2026-12-18): fvc::reconstruct
+    is inv(T) & tmp<volVectorField>, and a field product `tensor &
+    tmp<vector>` re-uses the tmp's storage for its result while its loop
+    reads and writes through __restrict__ pointers (ListLoopM.H): the
+    compiler may store the x component before the y and z components have
+    read the old x. Where T (or a cell's rTU) is diagonal nothing is mixed
+    and the result is right, which is why only the O-grid's skewed cells
+    (and, in permeablePEqn.H, a crack's anisotropic rTU) showed it, and
+    why it came and went with inlining. bpmFoam never passes a tmp as
+    the vector of a tensor product (permeablePEqn.H, permeableUEqn.H).
 
 Usage
     \verbatim

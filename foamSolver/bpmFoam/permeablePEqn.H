@@ -93,16 +93,34 @@
         nf*(cellRho ? rTUn/fvc::interpolate(rhoM) : rTUn/rho)
     );
 
-    volVectorField HbyA
+    // HbyA = rTU & (H + K Us/rho), cell by cell in K's eigenbasis
+    // (permeabilityModel::rTUdot: a skeleton moving at Us gives Us whatever
+    // the crack's anisotropy). Not the field product rTU & tmp: OpenFOAM's
+    // `tensorField & tmp<vectorField>` writes the result into the tmp's own
+    // storage through __restrict__ pointers (ListLoopM.H), so the y and z
+    // components read an x already overwritten; with a crack's rTU and
+    // K Us/rho (1e13) that made 3e9 m/s of a skeleton's 0.01 m/s
+    // (bpmReconstruct.H). Boundary values: the cell's, as the product gave
+    volVectorField HbyA0
     (
-        constrainHbyA
-        (
-            rTU
-          & (UEqn.H() + (permeability->K() & permeability->Us())/rhoM),
-            U,
-            p
-        )
+        IOobject("HbyA0", runTime.timeName(), mesh),
+        mesh,
+        dimensionedVector(U.dimensions(), Zero),
+        extrapolatedCalculatedFvPatchVectorField::typeName
     );
+    {
+        const volVectorField H(UEqn.H());
+        const scalarField A(UEqn.A());
+        forAll(HbyA0, celli)
+        {
+            HbyA0[celli] = permeability->rTUdot
+            (
+                celli, A[celli], rhoM[celli], H[celli]
+            );
+        }
+        HbyA0.correctBoundaryConditions();
+    }
+    volVectorField HbyA(constrainHbyA(HbyA0, U, p));
 
     // Face flux of rTU n g
     const surfaceScalarField phiForcesT

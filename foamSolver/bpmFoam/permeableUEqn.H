@@ -13,7 +13,6 @@
 // constrainPressure is not applied (fixedFluxPressure patches are not
 // supported with a permeability model; use zeroGradient or fixedValue).
 {
-    const volSymmTensorField& Kperm = permeability->K();
     const scalarField A(UEqn.A());
 
     trTU = tmp<volTensorField>::New
@@ -46,21 +45,20 @@
 
     if (pimple.momentumPredictor())
     {
-        if (cellRho)
+        // U = rTU & (H + K Us/rho + n g - n grad(p)/rho), cell by cell in
+        // K's eigenbasis (permeabilityModel::rTUdot; not the field product
+        // rTU & tmp, which aliases: permeablePEqn.H, HbyA)
+        const volVectorField b
+        (
+            "bU",
+            cellRho
+          ? UEqn.H() + n*g - n*fvc::grad(p)/rhoField
+          : UEqn.H() + n*g - n*fvc::grad(p)/rho
+        );
+        forAll(U, celli)
         {
-            U = rTU
-              & (
-                    UEqn.H() + (Kperm & permeability->Us())/rhoField
-                  + n*g - n*fvc::grad(p)/rhoField
-                );
-        }
-        else
-        {
-            U = rTU
-              & (
-                    UEqn.H() + (Kperm & permeability->Us())/rho
-                  + n*g - n*fvc::grad(p)/rho
-                );
+            const scalar rhoc = cellRho ? rhoField[celli] : rho.value();
+            U[celli] = permeability->rTUdot(celli, A[celli], rhoc, b[celli]);
         }
         U.correctBoundaryConditions();
     }

@@ -83,7 +83,7 @@ Foam::bpm::permeabilityModel::permeabilityModel
             mesh.time().timeName(),
             mesh,
             IOobject::NO_READ,
-            IOobject::NO_WRITE
+            IOobject::AUTO_WRITE
         ),
         mesh,
         dimensionedScalar("one", dimless, 1.0),
@@ -108,6 +108,28 @@ Foam::tensor Foam::bpm::permeabilityModel::rTU
     {
         const vector ai(a.row(i));
         r += (ai*ai)/(A + kappa.component(i)/rho);
+    }
+    return r;
+}
+
+
+Foam::vector Foam::bpm::permeabilityModel::rTUdot
+(
+    const label c,
+    const scalar A,
+    const scalar rho,
+    const vector& b
+) const
+{
+    const tensor& a = KAxes_[c];
+    const vector& kappa = KValues_[c];
+    const vector& us = Us_[c];
+    vector r(Zero);
+    for (direction i = 0; i < 3; ++i)
+    {
+        const vector ai(a.row(i));
+        const scalar ki = kappa.component(i)/rho;
+        r += ai*(((ai & b) + ki*(ai & us))/(A + ki));
     }
     return r;
 }

@@ -222,6 +222,20 @@ public:
         //- inv(A I + K/rho) of cell c, from K's eigen-decomposition
         tensor rTU(const label c, const scalar A, const scalar rho) const;
 
+        //- rTU & (b + K Us/rho) of cell c, in K's eigenbasis:
+        //      sum_i a_i (a_i.b + kappa_i/rho a_i.Us)/(A + kappa_i/rho)
+        //  (the solver's HbyA with b = H). A skeleton moving at Us with
+        //  b = A Us gives back Us to round-off whatever K: the product of
+        //  the stored tensors rTU and K, whose eigenvalues span 1e16 and
+        //  more across a crack, would lose it
+        vector rTUdot
+        (
+            const label c,
+            const scalar A,
+            const scalar rho,
+            const vector& b
+        ) const;
+
         const volSymmTensorField& k() const { return k_; }
         const volVectorField& Us() const { return Us_; }
         const volScalarField& pumping() const { return pumping_; }

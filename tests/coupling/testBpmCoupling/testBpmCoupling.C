@@ -38,6 +38,7 @@ Usage
 #include <catch2/catch.hpp>
 
 #include "fvCFD.H"
+#include <cstdlib>
 #include "zeroGradientFvPatchFields.H"
 #include "calculatedFvPatchFields.H"
 
@@ -46,6 +47,7 @@ Usage
 #include "voidFractionModel.H"
 #include "forceModel.H"
 #include "momentumExchange.H"
+#include "permeabilityModel.H"
 #include "demConversions.H"
 
 #include <memory>
@@ -537,6 +539,115 @@ TEST_CASE("divided: n and shares equal a brute-force point assignment", "[unit]"
 }
 
 
+namespace
+{
+
+// A permeability model with the same K in every cell, given by its axes
+// (rows) and eigenvalues, and a skeleton velocity: for the tests of
+// permeabilityModel::rTU and rTUdot
+class fixedPermeability
+:
+    public Foam::bpm::permeabilityModel
+{
+public:
+
+    fixedPermeability
+    (
+        const Foam::fvMesh& mesh,
+        const Foam::tensor& axes,
+        const Foam::vector& kappa,
+        const Foam::vector& Us
+    )
+    :
+        permeabilityModel(Foam::dictionary(), mesh)
+    {
+        using namespace Foam;
+        symmTensor K(Zero);
+        for (direction i = 0; i < 3; ++i)
+        {
+            K += kappa.component(i)*sqr(vector(axes.row(i)));
+        }
+        forAll(KAxes_, c)
+        {
+            KAxes_[c] = axes;
+            KValues_[c] = kappa;
+            K_[c] = K;
+            Us_[c] = Us;
+        }
+    }
+
+    void update
+    (
+        const Foam::bpm::couplingParticles&,
+        const Foam::bpm::particleCellWeights&,
+        const Foam::bpm::bondNetwork&,
+        const Foam::volScalarField&,
+        const Foam::volVectorField&,
+        const Foam::volScalarField&,
+        const Foam::volScalarField&
+    ) override
+    {}
+};
+
+} // End anonymous namespace
+
+
+TEST_CASE("permeabilityModel: rTU and rTUdot across an oblique crack", "[unit]")
+{
+    // A crack plane tilted about two axes (normal e0), with the rock's
+    // K across it (kappa 1e19 kg/(m^3 s): k_m 1e-25 m^2 at S 1e4, mu 0.1)
+    // and the crack's along it (1e3 and 3e3): eigenvalues spanning 1e16.
+    // With b = A Us (a skeleton moving at Us, fluid at rest relative to it,
+    // no pressure gradient) rTUdot returns Us: the fluid moves with the
+    // skeleton, to round-off (the solver's HbyA; its field form
+    // rTU & tmp(H + K Us/rho) aliased in OpenFOAM's field product and gave
+    // 3e9 m/s: bpmReconstruct.H)
+    using namespace Foam;
+    const fvMesh& mesh = *meshPtr;
+
+    const scalar c1 = std::cos(0.4), s1 = std::sin(0.4);
+    const scalar c2 = std::cos(0.9), s2 = std::sin(0.9);
+    const tensor Rz(c1, -s1, 0, s1, c1, 0, 0, 0, 1);
+    const tensor Rx(1, 0, 0, 0, c2, -s2, 0, s2, c2);
+    const tensor axes = (Rz & Rx).T();      // rows: orthonormal axes
+    const vector kappa(1e19, 1e3, 3e3);
+    const vector Us(0.01, -0.02, 0.005);
+    const scalar A = 2.5, rho = 1000;
+
+    const fixedPermeability model(mesh, axes, kappa, Us);
+
+    const label c = 0;
+    const tensor rTU = model.rTU(c, A, rho);
+
+    SECTION("rTU inverts A I + K/rho along the crack and across it")
+    {
+        // rTU a_i = a_i/lambda_i, to round-off of rTU's largest eigenvalue
+        // 1/lambda_min (a stored tensor resolves its eigenvalue 1e-16 only
+        // to that: which is why HbyA is formed by rTUdot)
+        const scalar lambdaMin = A + cmptMin(kappa)/rho;
+        for (direction i = 0; i < 3; ++i)
+        {
+            const vector ai(axes.row(i));
+            const scalar lambda = A + kappa.component(i)/rho;
+            CHECK(mag((rTU & ai) - ai/lambda) <= 1e-14/lambdaMin);
+        }
+    }
+
+    SECTION("rTUdot of a moving skeleton is the skeleton's velocity")
+    {
+        const vector u = model.rTUdot(c, A, rho, A*Us);
+        CHECK(mag(u - Us) <= 1e-12*mag(Us));
+
+        // A relative velocity along the crack, driven by b = lambda_1 w a_1
+        // (w m/s along the second axis) on top of the skeleton's
+        const vector a1(axes.row(1));
+        const scalar lambda1 = A + kappa.component(1)/rho;
+        const vector u1 = model.rTUdot(c, A, rho, A*Us + lambda1*0.3*a1);
+        CHECK(mag(u1 - Us - 0.3*a1) <= 1e-12);
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * * Main * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
@@ -552,28 +663,39 @@ int main(int argc, char *argv[])
         }
     }
 
-    Foam::argList::noParallel();
-    Foam::argList args(nFoam, argv);
-    Foam::Time runTime(Foam::Time::controlDictName, args);
-    Foam::fvMesh mesh
-    (
-        Foam::IOobject
-        (
-            Foam::fvMesh::defaultRegion,
-            runTime.timeName(),
-            runTime,
-            Foam::IOobject::MUST_READ
-        )
-    );
-    meshPtr = &mesh;
-
-    std::vector<char*> catchArgs{argv[0]};
-    for (int i = nFoam + 1; i < argc; ++i)
+    // The process ends with Catch2's count of failures by std::_Exit,
+    // before the OpenFOAM objects are destroyed: argList's ParRunControl
+    // calls UPstream::exit(0) on destruction, which exits with status 0,
+    // so a plain return from main reported success whatever failed
+    int rc = 1;
     {
-        catchArgs.push_back(argv[i]);
-    }
+        Foam::argList::noParallel();
+        Foam::argList args(nFoam, argv);
+        Foam::Time runTime(Foam::Time::controlDictName, args);
+        Foam::fvMesh mesh
+        (
+            Foam::IOobject
+            (
+                Foam::fvMesh::defaultRegion,
+                runTime.timeName(),
+                runTime,
+                Foam::IOobject::MUST_READ
+            )
+        );
+        meshPtr = &mesh;
 
-    return Catch::Session().run(int(catchArgs.size()), catchArgs.data());
+        std::vector<char*> catchArgs{argv[0]};
+        for (int i = nFoam + 1; i < argc; ++i)
+        {
+            catchArgs.push_back(argv[i]);
+        }
+
+        rc = Catch::Session().run(int(catchArgs.size()), catchArgs.data());
+        std::cout.flush();
+        std::cerr.flush();
+        std::_Exit(rc);
+    }
+    return rc;
 }
 
 
