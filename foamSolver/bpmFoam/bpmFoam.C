@@ -91,6 +91,7 @@ Usage
 #include "dem/Packing.hpp"
 #include "dem/World.hpp"
 #include "dem/io/StateFile.hpp"
+#include "dem/analysis/Escape.hpp"
 
 #include <chrono>
 #include <optional>
@@ -131,10 +132,16 @@ int main(int argc, char *argv[])
             Info<< "Time = " << runTime.timeName() << nl << endl;
 
             #include "demEvolve.H"
+            #include "demEscape.H"
 
             runTime.write();
 
             #include "demWrite.H"
+
+            if (runTime.writeTime())
+            {
+                lastWriteTime = runTime.timeName();
+            }
 
             runTime.printExecutionTime(Info);
         }
@@ -169,6 +176,7 @@ int main(int argc, char *argv[])
             if (couplingProperties.evolveParticles())
             {
                 #include "demEvolve.H"
+                #include "demEscape.H"
             }
 
             #include "couple.H"
@@ -217,6 +225,11 @@ int main(int argc, char *argv[])
             runTime.write();
 
             #include "demWrite.H"
+
+            if (runTime.writeTime())
+            {
+                lastWriteTime = runTime.timeName();
+            }
 
             Info<< "Coupling: " << couplingSeconds << " s in total ("
                 << nCouplings << " exchanges: location "

@@ -202,6 +202,33 @@ else
     }
 }
 
+// Escape (demEscape.H): a particle further than escapeMargin [m] outside a
+// wall's plane stops the run. Default: two of the largest particle
+// diameters (a particle pressed into a wall overlaps it by less than its
+// radius)
+scalar demEscapeMargin = 0;
+{
+    double rMax = 0;
+    for (const double r : demWorld.particles().radius)
+    {
+        rMax = std::max(rMax, r);
+    }
+    demEscapeMargin =
+        demProperties.getOrDefault<scalar>("escapeMargin", 4*rMax);
+    if (!(demEscapeMargin > 0) || !std::isfinite(demEscapeMargin))
+    {
+        FatalIOErrorInFunction(demProperties)
+            << "Entry 'escapeMargin' " << demEscapeMargin
+            << ": the distance outside a wall at which a particle stops the"
+            << " run must be a finite length > 0 [m]"
+            << exit(FatalIOError);
+    }
+}
+
+// The last time written (or started from): named when a run stops on an
+// escaped particle
+word lastWriteTime = runTime.timeName();
+
 // The DEM time step against the fluid's, however the DEM started
 Info<< "    DEM time step " << demWorld.timeStep() << " s ("
     << runTime.deltaTValue()/demWorld.timeStep()
@@ -255,3 +282,4 @@ if (!demRestart)
         demWorld.walls(), 0, label(demWorld.nBonds()), 0, 0, 0
     );
 }
+

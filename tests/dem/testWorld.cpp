@@ -2,6 +2,7 @@
 // determinism.
 #include "dem/Packing.hpp"
 #include "dem/World.hpp"
+#include "dem/analysis/Escape.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -169,6 +170,41 @@ TEST_CASE("a non-finite state stops the run with the particle's id",
     world.run(5);
     world.particles().fluidForce[world.indexOf(1)] = {std::nan(""), 0, 0};
     CHECK_THROWS_WITH(world.run(5), Catch::Contains("particle id 1"));
+}
+
+TEST_CASE("escape: a particle beyond the margin outside a wall is found",
+          "[unit][walls][errors]")
+{
+    World world(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+    world.addParticle({0, 0, 0}, 1e-3, 2600);
+    world.addParticle({5e-3, 0, 0}, 1e-3, 2600);
+    world.addParticle({9e-3, 0, 0}, 1e-3, 2600);
+    using analysis::findEscape;
+
+    // No walls: no box to leave
+    CHECK(findEscape(world.particles(), world.walls(), 1e-3).particle == -1);
+
+    // Walls at x = -2 mm and 7 mm, normals into the box: particle id 2 is
+    // 2 mm outside the second
+    Wall lo, hi;
+    lo.point = {-2e-3, 0, 0};
+    lo.normal = {1, 0, 0};
+    hi.point = {7e-3, 0, 0};
+    hi.normal = {-1, 0, 0};
+    world.walls().push_back(lo);
+    world.walls().push_back(hi);
+
+    const auto e = findEscape(world.particles(), world.walls(), 1e-3);
+    CHECK(e.particle == world.indexOf(2));
+    CHECK(e.wall == 1);
+    CHECK(e.outside == Approx(2e-3).epsilon(1e-12));
+    // within a wider margin: not escaped
+    CHECK(findEscape(world.particles(), world.walls(), 2.5e-3).particle == -1);
+
+    // A non-finite position counts as outside
+    world.particles().x[world.indexOf(0)].x = std::nan("");
+    const auto f = findEscape(world.particles(), world.walls(), 1e-2);
+    CHECK(f.particle == world.indexOf(0));
 }
 
 TEST_CASE("impossible parameters are refused", "[unit][errors]")
