@@ -138,11 +138,6 @@ int main(int argc, char *argv[])
 
             #include "demWrite.H"
 
-            if (runTime.writeTime())
-            {
-                lastWriteTime = runTime.timeName();
-            }
-
             runTime.printExecutionTime(Info);
         }
     }
@@ -225,11 +220,6 @@ int main(int argc, char *argv[])
             runTime.write();
 
             #include "demWrite.H"
-
-            if (runTime.writeTime())
-            {
-                lastWriteTime = runTime.timeName();
-            }
 
             Info<< "Coupling: " << couplingSeconds << " s in total ("
                 << nCouplings << " exchanges: location "

@@ -282,4 +282,3 @@ if (!demRestart)
         demWorld.walls(), 0, label(demWorld.nBonds()), 0, 0, 0
     );
 }
-

@@ -8,6 +8,8 @@ demOutput.collectBreaks(demWorld);
 
 if (runTime.writeTime())
 {
+    lastWriteTime = runTime.timeName();
+
     demOutput.write(demWorld);
 
     demWallsTable.write

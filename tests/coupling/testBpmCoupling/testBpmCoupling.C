@@ -38,7 +38,6 @@ Usage
 #include <catch2/catch.hpp>
 
 #include "fvCFD.H"
-#include <cstdlib>
 #include "zeroGradientFvPatchFields.H"
 #include "calculatedFvPatchFields.H"
 
@@ -50,6 +49,7 @@ Usage
 #include "permeabilityModel.H"
 #include "demConversions.H"
 
+#include <cstdlib>
 #include <memory>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -663,39 +663,36 @@ int main(int argc, char *argv[])
         }
     }
 
-    // The process ends with Catch2's count of failures by std::_Exit,
-    // before the OpenFOAM objects are destroyed: argList's ParRunControl
-    // calls UPstream::exit(0) on destruction, which exits with status 0,
-    // so a plain return from main reported success whatever failed
-    int rc = 1;
-    {
-        Foam::argList::noParallel();
-        Foam::argList args(nFoam, argv);
-        Foam::Time runTime(Foam::Time::controlDictName, args);
-        Foam::fvMesh mesh
+    Foam::argList::noParallel();
+    Foam::argList args(nFoam, argv);
+    Foam::Time runTime(Foam::Time::controlDictName, args);
+    Foam::fvMesh mesh
+    (
+        Foam::IOobject
         (
-            Foam::IOobject
-            (
-                Foam::fvMesh::defaultRegion,
-                runTime.timeName(),
-                runTime,
-                Foam::IOobject::MUST_READ
-            )
-        );
-        meshPtr = &mesh;
+            Foam::fvMesh::defaultRegion,
+            runTime.timeName(),
+            runTime,
+            Foam::IOobject::MUST_READ
+        )
+    );
+    meshPtr = &mesh;
 
-        std::vector<char*> catchArgs{argv[0]};
-        for (int i = nFoam + 1; i < argc; ++i)
-        {
-            catchArgs.push_back(argv[i]);
-        }
-
-        rc = Catch::Session().run(int(catchArgs.size()), catchArgs.data());
-        std::cout.flush();
-        std::cerr.flush();
-        std::_Exit(rc);
+    std::vector<char*> catchArgs{argv[0]};
+    for (int i = nFoam + 1; i < argc; ++i)
+    {
+        catchArgs.push_back(argv[i]);
     }
-    return rc;
+
+    // End with Catch2's count of failures by std::_Exit, before the
+    // OpenFOAM objects are destroyed: argList's ParRunControl calls
+    // UPstream::exit(0) on destruction, so a return from main reported
+    // success whatever failed
+    const int rc =
+        Catch::Session().run(int(catchArgs.size()), catchArgs.data());
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(rc);
 }
 
 

@@ -37,17 +37,16 @@ inline Escape findEscape
     const double margin
 )
 {
-    Escape e;
     for (std::size_t i = 0; i < p.x.size(); ++i)
     {
+        Escape e;
         for (std::size_t w = 0; w < walls.size(); ++w)
         {
-            const double d = dot(p.x[i] - walls[w].point, walls[w].normal);
-            if (!(d >= -margin) && (e.wall < 0 || !(d >= -e.outside)))
+            // outside by more than the margin, or not finite
+            const double out = -dot(p.x[i] - walls[w].point, walls[w].normal);
+            if (!(out <= margin) && !(out <= e.outside))
             {
-                e.particle = std::int32_t(i);
-                e.wall = std::int32_t(w);
-                e.outside = -d;
+                e = Escape{std::int32_t(i), std::int32_t(w), out};
             }
         }
         if (e.particle >= 0)
@@ -55,7 +54,7 @@ inline Escape findEscape
             return e;
         }
     }
-    return e;
+    return Escape{};
 }
 
 } // namespace analysis
