@@ -239,6 +239,39 @@ dem::GenesisParameters Foam::bpm::readGenesisParameters
     params.install = readInstallParameters(sampleDict);
     params.floaters = readFloaterParameters(sampleDict);
     params.borehole = readBoreholeParameters(sampleDict, params.packing);
+
+    // Finer particles about the bore: the packing's refinement cylinder
+    const dictionary* refDict = params.borehole.enabled
+        ? sampleDict.subDict("borehole").findDict
+          (
+              "refinement", keyType::LITERAL
+          )
+        : nullptr;
+    if (refDict)
+    {
+        dem::PackingRefinement& ref = params.packing.refinement;
+        ref.enabled = true;
+        ref.axis = int(params.borehole.axis);
+        ref.centre[0] = params.borehole.centre[0];
+        ref.centre[1] = params.borehole.centre[1];
+        ref.radius = params.borehole.radius + getChecked
+        (
+            *refDict, "width", positive, "a width > 0 [m]"
+        );
+        ref.factor = getChecked
+        (
+            *refDict, "factor",
+            [](const scalar f) { return f > 0 && f <= 1; },
+            "a radius factor in (0, 1]"
+        );
+        if (params.packing.nParticles > 0)
+        {
+            FatalIOErrorInFunction(*refDict)
+                << "Dictionary " << refDict->name() << " needs the box"
+                << " filled to the porosity: 'nParticles' must be 0 in "
+                << sampleDict.name() << nl << exit(FatalIOError);
+        }
+    }
     return params;
 }
 

@@ -45,6 +45,12 @@ Usage
             axis        z;              // x | y | z
             centre      (0.01 0.01);    // the other two coordinates [m]
             radius      2e-3;           // [m]
+
+            refinement          // optional: finer particles about the bore
+            {
+                width   3e-3;   // the zone: within width of the wall [m]
+                factor  0.5;    // radii factor rMin .. factor rMax there
+            }
         }
     }
     \endverbatim
@@ -66,7 +72,17 @@ Usage
         borehole/axis     | x, y or z                          | with borehole |
         borehole/centre   | (a b), the other coordinates [m] | with borehole |
         borehole/radius   | [m], > 0, hole inside the box      | with borehole |
+        borehole/refinement/width | zone about the wall [m], > 0 | with refinement |
+        borehole/refinement/factor | radius scale in the zone, (0, 1] | with refinement |
     \endtable
+
+    With a refinement, a particle whose centre is drawn within radius + width
+    of the axis gets its radius from [factor rMin, factor rMax]: the bore's
+    wall is resolved by 1/factor times more particles across, the far field
+    keeps the coarse ones. The micro-parameters are the same in both zones
+    (the parallel bond's are scale-free: stiffness from a modulus, strength
+    a stress). The DEM step follows the smallest particles unless the run
+    sets a timeStep with densityScaling.
 
     The centre gives the two coordinates normal to the axis in x-y-z order:
     (y z) for an x axis, (x z) for y, (x y) for z. The hole must lie

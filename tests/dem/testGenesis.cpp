@@ -365,3 +365,86 @@ TEST_CASE("genesis: locked-in stress equals the installation stress",
     CHECK(r.particleStress == Approx(r.meanWallStress).epsilon(0.02));
     CHECK(r.forceRatio < s.params.install.forceRatio);
 }
+
+
+TEST_CASE("genesis: a refinement zone about the borehole",
+          "[physics][genesis]")
+{
+    // The shared sample's box and hole, with radii halved within 2 mm of the
+    // wall (the zone: 3.5 mm from the axis)
+    GenesisParameters gp = SharedSample::withHole(smallSample(11, 0.013));
+    PackingRefinement& ref = gp.packing.refinement;
+    ref.enabled = true;
+    ref.axis = 2;
+    ref.centre[0] = gp.borehole.centre[0];
+    ref.centre[1] = gp.borehole.centre[1];
+    ref.radius = gp.borehole.radius + 2e-3;
+    ref.factor = 0.5;
+    // No floater growth: every radius stays in its drawn range
+    gp.floaters.maxRounds = 0;
+
+    GenesisReport report;
+    const World w = generateSample(gp, report);
+    const Particles& P = w.particles();
+
+    // Every particle has a radius from one of the two ranges. The zone is
+    // decided by the drawn centre; the growth stages then move the centres.
+    // Well inside the zone (by 2 rMax) every particle is fine. A few fine
+    // ones percolate outward through the coarse pores while growing (here
+    // 28 of 875, to 5 mm out): at most 5 % end more than 2 rMax outside.
+    const double rMin = gp.packing.rMin, rMax = gp.packing.rMax;
+    const double f = ref.factor;
+    std::size_t fine = 0, coarse = 0, wrongInside = 0, wrongOutside = 0;
+    std::size_t inHole = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        const double r = P.radius[i];
+        const bool isFine = r >= f*rMin*(1 - 1e-12) && r <= f*rMax*(1 + 1e-12);
+        const bool isCoarse = r >= rMin*(1 - 1e-12) && r <= rMax*(1 + 1e-12);
+        REQUIRE((isFine || isCoarse));
+        fine += isFine;
+        coarse += isCoarse;
+        const double d = axisDistance(gp.borehole, P.x[i]);
+        wrongInside += (d < ref.radius - 2*rMax && !isFine);
+        wrongOutside += (d > ref.radius + 2*rMax && isFine);
+        inHole += (d < gp.borehole.radius + r);
+    }
+    CHECK(wrongInside == 0);
+    CHECK(double(wrongOutside) < 0.05*double(fine));
+    CHECK(inHole == 0);
+
+    // The zone's volume share (between the wall and 3.5 mm: pi (3.5^2 -
+    // 1.5^2) / 13^2 = 18.6 % of the section) holds 1/f^3 = 8 times as many
+    // particles per volume: fine/coarse ~ 8 x 0.186/0.814 = 1.83. Bands:
+    // the deleted hole, the zone's edge and the box walls shift it; 30 %.
+    const double expected = 8.0*0.186/(1.0 - 0.186 - 3.14159*1.5*1.5/169.0);
+    CHECK(double(fine)/double(coarse) > 0.7*expected);
+    CHECK(double(fine)/double(coarse) < 1.3*expected);
+
+    // Dense as the unrefined sample (porosity 0.4 targeted; the mixed sizes
+    // pack as well): within 0.03
+    CHECK(std::abs(report.packingPorosity - 0.4) < 0.03);
+
+    // Same seed, same refined sample, bit for bit
+    GenesisReport report2;
+    const World w2 = generateSample(gp, report2);
+    REQUIRE(w2.particles().size() == P.size());
+    bool same = true;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        same = same && w2.particles().x[i].x == P.x[i].x
+            && w2.particles().x[i].y == P.x[i].y
+            && w2.particles().radius[i] == P.radius[i];
+    }
+    CHECK(same);
+
+    // Bad zone: refused before any work
+    GenesisParameters bad = gp;
+    bad.packing.refinement.factor = 0.0;
+    CHECK_THROWS_AS(packBox(bad.packing), std::invalid_argument);
+    bad.packing.refinement.factor = 1.5;
+    CHECK_THROWS_AS(packBox(bad.packing), std::invalid_argument);
+    bad = gp;
+    bad.packing.refinement.radius = -1.0;
+    CHECK_THROWS_AS(packBox(bad.packing), std::invalid_argument);
+}

@@ -360,6 +360,12 @@ World generateSample
        << " in (" << pk.lo.x << ' ' << pk.lo.y << ' ' << pk.lo.z << ") ("
        << pk.hi.x << ' ' << pk.hi.y << ' ' << pk.hi.z << "), "
        << report.packSeconds << " s";
+    if (params.packing.refinement.enabled)
+    {
+        os << "; " << pk.nRefined << " of them refined (radius x "
+           << params.packing.refinement.factor << ") within "
+           << params.packing.refinement.radius << " m of the axis";
+    }
     flush();
     checkBorehole(params.borehole, pk.lo, pk.hi);
 

@@ -2,6 +2,7 @@
 #include "dem/Random.hpp"
 #include "dem/World.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -36,7 +37,98 @@ Packing packBox(const PackingParameters& params)
     const Vec3 span0 = params.hi - params.lo;
     const bool sizeToFit = params.nParticles > 0
         && !(span0.x > 0 && span0.y > 0 && span0.z > 0);
-    if (params.nParticles > 0)
+    const PackingRefinement& ref = params.refinement;
+    std::vector<Vec3> drawn;    // centres drawn with the radii (refinement)
+    if (ref.enabled)
+    {
+        if (params.nParticles > 0)
+        {
+            throw std::invalid_argument
+            (
+                "dem::packBox: a refinement zone needs the box filled to the"
+                " porosity (nParticles 0)"
+            );
+        }
+        if (!(ref.factor > 0) || !(ref.factor <= 1))
+        {
+            throw std::invalid_argument
+            (
+                "dem::packBox: refinement factor must be in (0, 1]"
+            );
+        }
+        if (!(ref.radius > 0) || ref.axis < 0 || ref.axis > 2)
+        {
+            throw std::invalid_argument
+            (
+                "dem::packBox: refinement needs a radius > 0 and an axis"
+                " 0, 1 or 2"
+            );
+        }
+        if (!(span0.x > 0 && span0.y > 0 && span0.z > 0))
+        {
+            throw std::invalid_argument("dem::packBox: empty box");
+        }
+        // Each region (the zone in the box, the rest) filled to the
+        // porosity on its own: a centre drawn uniformly in the box, its
+        // radius from the region it falls in, until the next particle would
+        // overfill that region
+        const int a = ref.axis == 0 ? 1 : 0;
+        const int b = ref.axis == 2 ? 1 : 2;
+        auto inZone = [&](double xa, double xb)
+        {
+            const double da = xa - ref.centre[0], db = xb - ref.centre[1];
+            return da*da + db*db < ref.radius*ref.radius;
+        };
+        // The zone's share of the box's cross-section, by a midpoint rule
+        // (1000 x 1000 points: 1e-3 of the zone's edge)
+        const int nq = 1000;
+        const double la = params.hi[a] - params.lo[a];
+        const double lb = params.hi[b] - params.lo[b];
+        std::size_t nIn = 0;
+        for (int ia = 0; ia < nq; ++ia)
+        {
+            for (int ib = 0; ib < nq; ++ib)
+            {
+                nIn += inZone
+                (
+                    params.lo[a] + (ia + 0.5)*la/nq,
+                    params.lo[b] + (ib + 0.5)*lb/nq
+                );
+            }
+        }
+        const double share = double(nIn)/(double(nq)*double(nq));
+        const double solid = (1.0 - params.porosity)*span0.x*span0.y*span0.z;
+        const double target[2] = {(1.0 - share)*solid, share*solid};
+        double filled[2] = {0.0, 0.0};
+        bool full[2] = {target[0] <= 0, target[1] <= 0};
+        while (!(full[0] && full[1]))
+        {
+            const Vec3 x
+            {
+                rng.uniform(params.lo.x, params.hi.x),
+                rng.uniform(params.lo.y, params.hi.y),
+                rng.uniform(params.lo.z, params.hi.z)
+            };
+            const int zone = inZone(x[a], x[b]) ? 1 : 0;
+            if (full[zone])
+            {
+                continue;
+            }
+            const double r = (zone ? ref.factor : 1.0)
+                *rng.uniform(params.rMin, params.rMax);
+            if (filled[zone] + sphereVolume(r) > target[zone])
+            {
+                full[zone] = true;
+                continue;
+            }
+            pk.radius.push_back(r);
+            drawn.push_back(x);
+            pk.nRefined += std::size_t(zone);
+            filled[zone] += sphereVolume(r);
+            vp += sphereVolume(r);
+        }
+    }
+    else if (params.nParticles > 0)
     {
         for (std::size_t k = 0; k < params.nParticles; ++k)
         {
@@ -92,16 +184,30 @@ Packing packBox(const PackingParameters& params)
     {
         const double r = pk.radius[k];
         const double rs = s0*r;
-        const Vec3 x
+        Vec3 x;
+        if (drawn.empty())
         {
-            rng.uniform(pk.lo.x + rs, pk.hi.x - rs),
-            rng.uniform(pk.lo.y + rs, pk.hi.y - rs),
-            rng.uniform(pk.lo.z + rs, pk.hi.z - rs)
-        };
+            x = Vec3
+            {
+                rng.uniform(pk.lo.x + rs, pk.hi.x - rs),
+                rng.uniform(pk.lo.y + rs, pk.hi.y - rs),
+                rng.uniform(pk.lo.z + rs, pk.hi.z - rs)
+            };
+        }
+        else
+        {
+            // the drawn centre, moved inside the walls by its reduced radius
+            x = Vec3
+            {
+                std::min(std::max(drawn[k].x, pk.lo.x + rs), pk.hi.x - rs),
+                std::min(std::max(drawn[k].y, pk.lo.y + rs), pk.hi.y - rs),
+                std::min(std::max(drawn[k].z, pk.lo.z + rs), pk.hi.z - rs)
+            };
+        }
         const double rho = params.density*(params.rMin/r)*(params.rMin/r);
         world.addParticle(x, rs, rho);
     }
-    addPacking(world, Packing{{}, {}, pk.lo, pk.hi, 0.0}, 1.0, 0.0);
+    addPacking(world, Packing{{}, {}, pk.lo, pk.hi, 0.0, 0}, 1.0, 0.0);
 
     const int nStage = 6;
     for (int stage = 1; stage <= nStage + 2; ++stage)

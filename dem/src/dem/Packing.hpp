@@ -18,6 +18,20 @@ namespace dem
 
 class World;
 
+//- A cylinder (along x, y or z, through the whole box) inside which the
+//  particles are smaller: a particle whose drawn centre lies within
+//  `radius` of the axis gets a radius from [factor rMin, factor rMax]
+//  (e.g. a finer layer about a borehole, so that its wall is resolved by
+//  more particles while the far field keeps the coarse ones)
+struct PackingRefinement
+{
+    bool enabled = false;
+    int axis = 2;                  //!< 0 x, 1 y, 2 z
+    double centre[2] = {0.0, 0.0}; //!< in the two other axes, x y z order [m]
+    double radius = 0.0;           //!< of the zone, from the axis [m]
+    double factor = 1.0;           //!< radius scale inside, in (0, 1]
+};
+
 struct PackingParameters
 {
     Vec3 lo{0, 0, 0};            //!< box corner [m]
@@ -31,6 +45,7 @@ struct PackingParameters
     double modulus = 1.0e8;      //!< contact modulus used while packing [Pa]
     std::uint64_t seed = 1;
     int relaxSteps = 400;        //!< steps per growth stage
+    PackingRefinement refinement;//!< smaller particles in a cylinder
 };
 
 struct Packing
@@ -39,9 +54,11 @@ struct Packing
     std::vector<double> radius;
     Vec3 lo, hi;                 //!< final box
     double porosity;             //!< achieved, particle volume / box volume
+    std::size_t nRefined = 0;    //!< particles drawn in the refinement zone
 };
 
-//- Radii uniformly distributed in [rMin, rMax], then the box packing
+//- Radii uniformly distributed in [rMin, rMax] (in a refinement zone:
+//  [factor rMin, factor rMax]), then the box packing
 Packing packBox(const PackingParameters& params);
 
 //- Add the packing's particles and its six box walls to a world
