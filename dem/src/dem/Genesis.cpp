@@ -25,13 +25,6 @@ double secondsSince(Clock::time_point t0)
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-//- The two axes normal to a, in x, y, z order
-int transverseAxis(Axis a, int k)
-{
-    const int ax = int(a);
-    return k == 0 ? (ax == 0 ? 1 : 0) : (ax == 2 ? 1 : 2);
-}
-
 //- The box of the first six walls (dem::addPacking's order)
 void wallBox(const World& world, Vec3& lo, Vec3& hi)
 {
@@ -209,7 +202,7 @@ void checkBorehole
     }
     for (int k = 0; k < 2; ++k)
     {
-        const int a = transverseAxis(hole.axis, k);
+        const int a = transverseAxis(int(hole.axis), k);
         if
         (
             !(hole.centre[k] - hole.radius > lo[a])
@@ -261,9 +254,7 @@ void checkGenesisParameters(const GenesisParameters& params)
 
 double axisDistance(const BoreholeParameters& hole, const Vec3& x)
 {
-    const double da = x[transverseAxis(hole.axis, 0)] - hole.centre[0];
-    const double db = x[transverseAxis(hole.axis, 1)] - hole.centre[1];
-    return std::sqrt(da*da + db*db);
+    return axisDistance(int(hole.axis), hole.centre, x);
 }
 
 

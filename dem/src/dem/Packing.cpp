@@ -72,28 +72,26 @@ Packing packBox(const PackingParameters& params)
         // porosity on its own: a centre drawn uniformly in the box, its
         // radius from the region it falls in, until the next particle would
         // overfill that region
-        const int a = ref.axis == 0 ? 1 : 0;
-        const int b = ref.axis == 2 ? 1 : 2;
-        auto inZone = [&](double xa, double xb)
+        auto inZone = [&](const Vec3& x)
         {
-            const double da = xa - ref.centre[0], db = xb - ref.centre[1];
-            return da*da + db*db < ref.radius*ref.radius;
+            return axisDistance(ref.axis, ref.centre, x) < ref.radius;
         };
         // The zone's share of the box's cross-section, by a midpoint rule
         // (1000 x 1000 points: 1e-3 of the zone's edge)
+        const int a = transverseAxis(ref.axis, 0);
+        const int b = transverseAxis(ref.axis, 1);
         const int nq = 1000;
         const double la = params.hi[a] - params.lo[a];
         const double lb = params.hi[b] - params.lo[b];
         std::size_t nIn = 0;
+        Vec3 q = params.lo;
         for (int ia = 0; ia < nq; ++ia)
         {
+            q[a] = params.lo[a] + (ia + 0.5)*la/nq;
             for (int ib = 0; ib < nq; ++ib)
             {
-                nIn += inZone
-                (
-                    params.lo[a] + (ia + 0.5)*la/nq,
-                    params.lo[b] + (ib + 0.5)*lb/nq
-                );
+                q[b] = params.lo[b] + (ib + 0.5)*lb/nq;
+                nIn += inZone(q);
             }
         }
         const double share = double(nIn)/(double(nq)*double(nq));
@@ -109,7 +107,7 @@ Packing packBox(const PackingParameters& params)
                 rng.uniform(params.lo.y, params.hi.y),
                 rng.uniform(params.lo.z, params.hi.z)
             };
-            const int zone = inZone(x[a], x[b]) ? 1 : 0;
+            const int zone = inZone(x) ? 1 : 0;
             if (full[zone])
             {
                 continue;

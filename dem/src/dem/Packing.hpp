@@ -10,6 +10,7 @@
 #include "dem/Parameters.hpp"
 #include "dem/Vec3.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -17,6 +18,21 @@ namespace dem
 {
 
 class World;
+
+//- The two axes normal to `axis` (0 x, 1 y, 2 z), in x, y, z order (k 0, 1)
+inline int transverseAxis(int axis, int k)
+{
+    return k == 0 ? (axis == 0 ? 1 : 0) : (axis == 2 ? 1 : 2);
+}
+
+//- Distance of x from the line along `axis` through `centre` (its two
+//  other coordinates, in x, y, z order) [m]
+inline double axisDistance(int axis, const double centre[2], const Vec3& x)
+{
+    const double da = x[transverseAxis(axis, 0)] - centre[0];
+    const double db = x[transverseAxis(axis, 1)] - centre[1];
+    return std::sqrt(da*da + db*db);
+}
 
 //- A cylinder (along x, y or z, through the whole box) inside which the
 //  particles are smaller: a particle whose drawn centre lies within
