@@ -84,6 +84,7 @@ Usage
 #include "permeabilityModel.H"
 #include "bondNetwork.H"
 #include "momentumExchange.H"
+#include "boreholeTraction.H"
 #include "demOutput.H"
 #include "injectionTable.H"
 #include "boreholeFlowRateFvPatchScalarField.H"

@@ -41,6 +41,18 @@
     particleForce = Zero;
     particleBeta = Zero;
 
+    // With the bore wall's traction the forces take the gradient of the
+    // pore pressure beyond the wall (pLoad), and the wall its traction
+    const volScalarField& pLoad =
+        boreTraction
+      ? boreTraction->loadPressure
+        (
+            p,
+            permeability->active() ? &permeability->pumping() : nullptr,
+            couplingParticles
+        )
+      : p;
+
     forAll(forceModels, modeli)
     {
         forceModels[modeli].addForce
@@ -49,13 +61,18 @@
         );
     }
 
+    if (boreTraction)
+    {
+        boreTraction->addForce(couplingParticles, p, particleForce);
+    }
+
     // The permeability's drag: its reaction on the particles
     if (permeability->active())
     {
         // The quasi-static (Darcy) drag of rock cells, n (rho g - grad p)
         const volVectorField darcyDrag
         (
-            "darcyDrag", n*(rhoField*g - fvc::grad(p))
+            "darcyDrag", n*(rhoField*g - fvc::grad(pLoad))
         );
         permeability->addForce
         (

@@ -36,6 +36,7 @@ autoPtr<bpm::fluidProperties> fluidPtr;
 autoPtr<bpm::voidFractionModel> voidFraction;
 PtrList<bpm::forceModel> forceModels;
 autoPtr<bpm::permeabilityModel> permeability;
+autoPtr<bpm::boreholeTraction> boreTraction;
 
 if (couplingProperties.fluid())
 {
@@ -57,6 +58,9 @@ if (couplingProperties.fluid())
 
     // The cell permeability (rock, broken bonds; default none)
     permeability = bpm::permeabilityModel::New(couplingProperties, mesh);
+
+    // The bore pressure as a traction on the bore wall (optional)
+    boreTraction = bpm::boreholeTraction::New(couplingProperties, mesh);
 
     if (fluidPtr().variable() && !permeability->active())
     {

@@ -15,6 +15,7 @@ add_executable(demTests
     testCorrelations.cpp
     testRockPermeability.cpp
     testFluidProperties.cpp
+    testBoreExposure.cpp
 )
 target_include_directories(demTests PRIVATE ${CATCH2_INCLUDE_DIR})
 # The drag laws and fluid properties: pure headers of the coupling layer,

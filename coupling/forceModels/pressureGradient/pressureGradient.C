@@ -48,7 +48,12 @@ void Foam::bpm::forceModels::pressureGradient::addForce
     scalarField&
 ) const
 {
-    const volScalarField& p = mesh_.lookupObject<volScalarField>(pName_);
+    // With the bore wall's traction (boreholeTraction), the gradient of
+    // the load pressure <p>Load: the pore pressure beyond the wall
+    const word loadName(pName_ + "Load");
+    const bool load = mesh_.foundObject<volScalarField>(loadName);
+    const volScalarField& p =
+        mesh_.lookupObject<volScalarField>(load ? loadName : pName_);
     const volVectorField gradP(fvc::grad(p));
 
     const labelList& cell = particles.cell();

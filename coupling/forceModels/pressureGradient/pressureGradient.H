@@ -17,6 +17,8 @@ Description
     flow: drag plus pressure-gradient force = -V_i grad p/(1 - n).
     No implicit part (beta unchanged); the fluid's equation carries
     n grad p itself (Eq 10), so there is no reaction to add.
+    With boreholeTraction (couplingProperties) the gradient is that of
+    <p>Load, the pore pressure beyond the bore wall (bpm::boreholeTraction).
 
 Usage
     \verbatim

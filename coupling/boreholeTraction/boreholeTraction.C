@@ -1,0 +1,442 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+\*---------------------------------------------------------------------------*/
+
+#include "boreholeTraction.H"
+#include "boreExposure.hpp"
+#include "surfaceFields.H"
+
+#include <algorithm>
+#include <array>
+#include <vector>
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::bpm::boreholeTraction::boreholeTraction
+(
+    const dictionary& dict,
+    const fvMesh& mesh
+)
+:
+    mesh_(mesh),
+    patchi_(-1),
+    raysPerDiameter_(16),
+    axis_(Zero),
+    origin_(Zero),
+    e1_(Zero),
+    e2_(Zero),
+    sMin_(0),
+    sMax_(0),
+    boreRadius_(0),
+    nBoreCells_(0)
+{
+    if (!dict.found("patch"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'patch' is missing in " << dict.name() << nl
+            << exit(FatalIOError);
+    }
+    const word patchName(dict.get<word>("patch"));
+    patchi_ = mesh.boundaryMesh().findPatchID(patchName);
+    if (patchi_ < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'patch' in " << dict.name() << ": no patch "
+            << patchName << " in the mesh (patches "
+            << mesh.boundaryMesh().names() << ")" << nl
+            << exit(FatalIOError);
+    }
+
+    raysPerDiameter_ = dict.getOrDefault<scalar>("raysPerDiameter", 16);
+    if (!std::isfinite(raysPerDiameter_) || raysPerDiameter_ < 1
+     || raysPerDiameter_ > 1000)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'raysPerDiameter' in " << dict.name() << " is "
+            << raysPerDiameter_ << "; expected a value in [1, 1000]" << nl
+            << exit(FatalIOError);
+    }
+
+    fitBore(dict);
+}
+
+
+// * * * * * * * * * * * * * * * * Selectors * * * * * * * * * * * * * * * * //
+
+Foam::autoPtr<Foam::bpm::boreholeTraction> Foam::bpm::boreholeTraction::New
+(
+    const dictionary& couplingDict,
+    const fvMesh& mesh
+)
+{
+    if (!couplingDict.found("boreholeTraction"))
+    {
+        return nullptr;
+    }
+    if (!couplingDict.isDict("boreholeTraction"))
+    {
+        FatalIOErrorInFunction(couplingDict)
+            << "Entry 'boreholeTraction' in " << couplingDict.name()
+            << " must be a dictionary { patch <name>; raysPerDiameter <n>; }"
+            << nl << exit(FatalIOError);
+    }
+    return autoPtr<boreholeTraction>
+    (
+        new boreholeTraction(couplingDict.subDict("boreholeTraction"), mesh)
+    );
+}
+
+
+// * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * * //
+
+void Foam::bpm::boreholeTraction::fitBore
+(
+    const dictionary& dict
+)
+{
+    const fvPatch& patch = mesh_.boundary()[patchi_];
+    const vectorField& Sf = patch.Sf();
+    const scalarField& magSf = patch.magSf();
+    const vectorField& Cf = patch.Cf();
+
+    const scalar area = gSum(magSf);
+    if (!(area > 0))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'patch' in " << dict.name() << ": patch "
+            << patch.name() << " has no faces" << nl << exit(FatalIOError);
+    }
+
+    // The axis: the direction the face normals avoid, the eigenvector of
+    // the smallest eigenvalue of sum n n |S|
+    symmTensor T(Zero);
+    forAll(Sf, facei)
+    {
+        T += sqr(Sf[facei])/magSf[facei];
+    }
+    reduce(T, sumOp<symmTensor>());
+    // by power iteration on tr(T) I - T, whose largest eigenvalue that is
+    // (the other two of a cylinder's T are equal, where OpenFOAM's
+    // eigenVectors is not reliable); from each Cartesian axis, the best
+    const tensor S(tr(T)*I - T);
+    vector axis(Zero);
+    for (const vector& start : {vector(1, 0, 0), vector(0, 1, 0), vector(0, 0, 1)})
+    {
+        vector e(start);
+        for (int iter = 0; iter < 200 && mag(S & e) > VSMALL; ++iter)
+        {
+            e = S & e;
+            e /= mag(e);
+        }
+        if (mag(axis) == 0 || (e & (T & e)) < (axis & (T & axis)))
+        {
+            axis = e;
+        }
+    }
+    axis.normalise();
+
+    // A frame normal to it: e1 from the Cartesian axis least along it
+    vector dir(1, 0, 0);
+    if (mag(axis.y()) < mag(axis.x()) && mag(axis.y()) <= mag(axis.z()))
+    {
+        dir = vector(0, 1, 0);
+    }
+    else if (mag(axis.z()) < mag(axis.x()) && mag(axis.z()) < mag(axis.y()))
+    {
+        dir = vector(0, 0, 1);
+    }
+    vector e1(dir - (dir & axis)*axis);
+    e1.normalise();
+    const vector e2(axis ^ e1);
+
+    // The centre: a circle through the face centres, by least squares in
+    // the plane normal to the axis (Kasa: u^2 + v^2 = 2 A u + 2 B v + C,
+    // linear in A, B, C; exact for a whole or a partial circle)
+    const vector o0(gSum(Cf*magSf)/area);
+    tensor M(Zero);
+    vector b(Zero);
+    forAll(Cf, facei)
+    {
+        const vector d(Cf[facei] - o0);
+        const scalar u = d & e1, v = d & e2;
+        const vector phi(2*u, 2*v, 1);
+        M += magSf[facei]*(phi*phi);
+        b += magSf[facei]*(u*u + v*v)*phi;
+    }
+    reduce(M, sumOp<tensor>());
+    reduce(b, sumOp<vector>());
+    const vector abc(inv(M) & b);
+    const point origin(o0 + abc.x()*e1 + abc.y()*e2);
+    boreRadius_ = Foam::sqrt(max(abc.z() + sqr(abc.x()) + sqr(abc.y()), 0));
+
+    // Not a cylinder about that axis: the face centres off the circle
+    scalar deviation = 0;
+    forAll(Cf, facei)
+    {
+        const vector d(Cf[facei] - origin);
+        const vector radial(d - (d & axis)*axis);
+        deviation = max(deviation, mag(mag(radial) - boreRadius_));
+    }
+    reduce(deviation, maxOp<scalar>());
+    if (!(boreRadius_ > 0) || deviation > 0.05*boreRadius_)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'patch' in " << dict.name() << ": patch "
+            << patch.name() << " is not a cylinder (fitted radius "
+            << boreRadius_ << " m, a face centre " << deviation
+            << " m off it, more than 5 %)" << nl << exit(FatalIOError);
+    }
+
+    // The axial range: the patch's points
+    scalar sMin = GREAT, sMax = -GREAT;
+    for (const point& x : patch.patch().localPoints())
+    {
+        const scalar s = (x - origin) & axis;
+        sMin = min(sMin, s);
+        sMax = max(sMax, s);
+    }
+    reduce(sMin, minOp<scalar>());
+    reduce(sMax, maxOp<scalar>());
+
+    axis_ = axis;
+    origin_ = origin;
+    e1_ = e1;
+    e2_ = e2;
+    sMin_ = sMin;
+    sMax_ = sMax;
+
+    Info<< "boreholeTraction: the bore wall's traction on patch "
+        << patch.name() << ": axis " << axis << " through " << origin
+        << ", radius " << boreRadius_ << " m, " << sMin << " <= s <= "
+        << sMax << " m, " << raysPerDiameter_
+        << " rays per smallest diameter" << endl;
+}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::bpm::boreholeTraction::addForce
+(
+    const couplingParticles& particles,
+    const volScalarField& p,
+    vectorField& force
+) const
+{
+    namespace bx = ::bpm::correlations::boreExposure;
+
+    // The bore's pressure: the patch's area-weighted mean
+    const fvPatch& patch = mesh_.boundary()[patchi_];
+    const scalar pBore =
+        gSum(p.boundaryField()[patchi_]*patch.magSf())
+       /gSum(patch.magSf());
+
+    // The particles that can stop a ray: centre outside the bore, within
+    // three largest diameters of its wall, axially within the rays'
+    // range. Every process holds every particle (the replicated DEM), so
+    // every process casts the same rays; each adds the force to the
+    // particles it couples (cell >= 0)
+    const vectorField& x = particles.x();
+    const scalarField& d = particles.d();
+    const labelList& cell = particles.cell();
+    const vector& axis = axis_;
+    const point& origin = origin_;
+    const bx::Bore bore
+    {
+        {origin_.x(), origin_.y(), origin_.z()},
+        {axis_.x(), axis_.y(), axis_.z()},
+        {e1_.x(), e1_.y(), e1_.z()},
+        {e2_.x(), e2_.y(), e2_.z()},
+        sMin_, sMax_
+    };
+    const scalar depth = 3*(d.size() ? max(d) : 0);
+
+    std::vector<label> who;
+    std::vector<double> r;
+    std::vector<std::array<double, 3>> c;
+    scalar dMin = GREAT;
+    forAll(x, i)
+    {
+        const vector dx(x[i] - origin);
+        const scalar s = dx & axis;
+        const scalar rho = mag(dx - s*axis), R = 0.5*d[i];
+        if
+        (
+            rho > boreRadius_ && rho - R < boreRadius_ + depth
+         && s > sMin_ - R && s < sMax_ + R
+        )
+        {
+            who.push_back(i);
+            r.push_back(R);
+            c.push_back({x[i].x(), x[i].y(), x[i].z()});
+            dMin = min(dMin, d[i]);
+        }
+    }
+    if (who.empty())
+    {
+        return;
+    }
+
+    int nTheta = 0, nAxial = 0;
+    bx::rayCounts(bore, boreRadius_, dMin/raysPerDiameter_, nTheta, nAxial);
+    std::vector<std::array<double, 3>> A(who.size());
+    bx::exposedAreas
+    (
+        bore, nTheta, nAxial, who.size(),
+        reinterpret_cast<const double (*)[3]>(c.data()), r.data(),
+        reinterpret_cast<double (*)[3]>(A.data())
+    );
+
+    // The rock's pore pressure at the particle: the load pressure
+    const scalarField& pc = pLoad_ ? pLoad_->primitiveField() : p.primitiveField();
+    forAll(who, k)
+    {
+        const label i = who[k];
+        if (cell[i] >= 0)
+        {
+            force[i] += (pBore - pc[cell[i]])*vector(A[k][0], A[k][1], A[k][2]);
+        }
+    }
+}
+
+
+const Foam::volScalarField& Foam::bpm::boreholeTraction::loadPressure
+(
+    const volScalarField& p,
+    const volScalarField* pumping,
+    const couplingParticles& particles
+)
+{
+    if (!pLoad_)
+    {
+        pLoad_.reset
+        (
+            new volScalarField
+            (
+                IOobject
+                (
+                    p.name() + "Load",
+                    p.time().timeName(),
+                    p.mesh(),
+                    IOobject::NO_READ,
+                    IOobject::NO_WRITE,
+                    true
+                ),
+                p
+            )
+        );
+    }
+    volScalarField& pLoad = *pLoad_;
+    pLoad == p;
+
+    // The bore's cells: open (the pack's permeability, pumping > 1/2; all
+    // cells without a permeability model) within a largest diameter of the
+    // wall, reached from the patch through such cells. They hold the
+    // bore's fluid in front of the wall, so their pore pressure is that of
+    // the rock beside them: the face-area mean of p over the neighbours
+    // outside the set, filled inwards pass by pass
+    const scalarField& d = particles.d();
+    const scalar band = boreRadius_ + (d.size() ? max(d) : 0);
+    const vectorField& C = mesh_.C();
+    const labelUList& own = mesh_.owner();
+    const labelUList& nei = mesh_.neighbour();
+    const scalarField& magSf = mesh_.magSf();
+    const cellList& cells = mesh_.cells();
+
+    const auto isOpen = [&](const label c)
+    {
+        const vector dx(C[c] - origin_);
+        const scalar rho = mag(dx - (dx & axis_)*axis_);
+        return rho < band && (!pumping || (*pumping)[c] > 0.5);
+    };
+
+    // 0 not in the set, 1 in the set (unassigned), 2 assigned
+    List<char> state(mesh_.nCells(), char(0));
+    DynamicList<label> front;
+    for (const label c : mesh_.boundary()[patchi_].faceCells())
+    {
+        if (!state[c] && isOpen(c))
+        {
+            state[c] = 1;
+            front.append(c);
+        }
+    }
+    DynamicList<label> set(front);
+    while (front.size())
+    {
+        DynamicList<label> next;
+        for (const label c : front)
+        {
+            for (const label f : cells[c])
+            {
+                if (f >= mesh_.nInternalFaces())
+                {
+                    continue;
+                }
+                const label o = own[f] == c ? nei[f] : own[f];
+                if (!state[o] && isOpen(o))
+                {
+                    state[o] = 1;
+                    next.append(o);
+                    set.append(o);
+                }
+            }
+        }
+        front.transfer(next);
+    }
+
+    scalarField& pl = pLoad.primitiveFieldRef();
+    const scalarField& pc = p.primitiveField();
+    for (label pass = 0; pass < 100; ++pass)
+    {
+        DynamicList<label> assigned;
+        DynamicList<scalar> value;
+        for (const label c : set)
+        {
+            if (state[c] != 1)
+            {
+                continue;
+            }
+            scalar sum = 0, area = 0;
+            for (const label f : cells[c])
+            {
+                if (f >= mesh_.nInternalFaces())
+                {
+                    continue;
+                }
+                const label o = own[f] == c ? nei[f] : own[f];
+                if (state[o] != 1)
+                {
+                    sum += magSf[f]*(state[o] == 2 ? pl[o] : pc[o]);
+                    area += magSf[f];
+                }
+            }
+            if (area > 0)
+            {
+                assigned.append(c);
+                value.append(sum/area);
+            }
+        }
+        if (assigned.empty())
+        {
+            break;
+        }
+        forAll(assigned, k)
+        {
+            pl[assigned[k]] = value[k];
+            state[assigned[k]] = 2;
+        }
+    }
+    nBoreCells_ = set.size();
+
+    // The patch: its cells' values
+    pLoad.boundaryFieldRef()[patchi_] ==
+        pLoad.boundaryField()[patchi_].patchInternalField();
+    return pLoad;
+}
+
+
+// ************************************************************************* //
