@@ -336,14 +336,16 @@ const Foam::volScalarField& Foam::bpm::boreholeTraction::loadPressure
     // cells without a permeability model) within a largest diameter of the
     // wall, reached from the patch through such cells. They hold the
     // bore's fluid in front of the wall, so their pore pressure is that of
-    // the rock beside them: the face-area mean of p over the neighbours
-    // outside the set, filled inwards pass by pass
+    // the rock beside them: the highest p of the neighbours outside the set
+    // (filled inwards pass by pass). The highest, not a mean: where a crack
+    // beside the cell holds the bore's fluid, a mean would put a drop
+    // between the crack and the bore and its gradient would throw the
+    // crack mouth's particles into the bore
     const scalarField& d = particles.d();
     const scalar band = boreRadius_ + (d.size() ? max(d) : 0);
     const vectorField& C = mesh_.C();
     const labelUList& own = mesh_.owner();
     const labelUList& nei = mesh_.neighbour();
-    const scalarField& magSf = mesh_.magSf();
     const cellList& cells = mesh_.cells();
 
     const auto isOpen = [&](const label c)
@@ -400,7 +402,8 @@ const Foam::volScalarField& Foam::bpm::boreholeTraction::loadPressure
             {
                 continue;
             }
-            scalar sum = 0, area = 0;
+            scalar highest = -GREAT;
+            bool found = false;
             for (const label f : cells[c])
             {
                 if (f >= mesh_.nInternalFaces())
@@ -410,14 +413,14 @@ const Foam::volScalarField& Foam::bpm::boreholeTraction::loadPressure
                 const label o = own[f] == c ? nei[f] : own[f];
                 if (state[o] != 1)
                 {
-                    sum += magSf[f]*(state[o] == 2 ? pl[o] : pc[o]);
-                    area += magSf[f];
+                    highest = max(highest, state[o] == 2 ? pl[o] : pc[o]);
+                    found = true;
                 }
             }
-            if (area > 0)
+            if (found)
             {
                 assigned.append(c);
-                value.append(sum/area);
+                value.append(highest);
             }
         }
         if (assigned.empty())
