@@ -31,8 +31,7 @@ Foam::bpm::boreholeTraction::boreholeTraction
     e2_(Zero),
     sMin_(0),
     sMax_(0),
-    boreRadius_(0),
-    nBoreCells_(0)
+    boreRadius_(0)
 {
     if (!dict.found("patch"))
     {
@@ -242,8 +241,6 @@ void Foam::bpm::boreholeTraction::addForce
     const vectorField& x = particles.x();
     const scalarField& d = particles.d();
     const labelList& cell = particles.cell();
-    const vector& axis = axis_;
-    const point& origin = origin_;
     const bx::Bore bore
     {
         {origin_.x(), origin_.y(), origin_.z()},
@@ -260,9 +257,9 @@ void Foam::bpm::boreholeTraction::addForce
     scalar dMin = GREAT;
     forAll(x, i)
     {
-        const vector dx(x[i] - origin);
-        const scalar s = dx & axis;
-        const scalar rho = mag(dx - s*axis), R = 0.5*d[i];
+        const vector dx(x[i] - origin_);
+        const scalar s = dx & axis_;
+        const scalar rho = mag(dx - s*axis_), R = 0.5*d[i];
         if
         (
             rho > boreRadius_ && rho - R < boreRadius_ + depth
@@ -292,7 +289,7 @@ void Foam::bpm::boreholeTraction::addForce
 
     // The rock's pore pressure at the particle: the load pressure
     const scalarField& pc = pLoad_ ? pLoad_->primitiveField() : p.primitiveField();
-    forAll(who, k)
+    for (std::size_t k = 0; k < who.size(); ++k)
     {
         const label i = who[k];
         if (cell[i] >= 0)
@@ -433,7 +430,6 @@ const Foam::volScalarField& Foam::bpm::boreholeTraction::loadPressure
             state[assigned[k]] = 2;
         }
     }
-    nBoreCells_ = set.size();
 
     // The patch: its cells' values
     pLoad.boundaryFieldRef()[patchi_] ==

@@ -104,9 +104,6 @@ class boreholeTraction
         //- The load pressure (registered as <p>Load, not written)
         autoPtr<volScalarField> pLoad_;
 
-        //- Cells of the bore's fluid at the last loadPressure
-        label nBoreCells_;
-
 
     // Private Member Functions
 
@@ -137,12 +134,6 @@ public:
 
     // Member Functions
 
-        //- The patch's index
-        label patch() const { return patchi_; }
-
-        //- The fitted radius [m]
-        scalar radius() const { return boreRadius_; }
-
         //- The rock's pore pressure (updated now), whose gradient the
         //  forces take: p, except in the bore's cells (open cells, pumping
         //  > 1/2 or no permeability model, within a largest diameter of
@@ -156,9 +147,6 @@ public:
             const volScalarField* pumping,
             const couplingParticles& particles
         );
-
-        //- Cells of the bore's fluid at the last loadPressure
-        label nBoreCells() const { return nBoreCells_; }
 
         //- Add (p_b - p_c) A_i to each particle the bore's fluid reaches
         //  (those inside this process's mesh)
