@@ -9,7 +9,16 @@ License
 #include "injectionTable.H"
 #include "couplingParticles.H"
 
+#include "IFstream.H"
+#include "OSspecific.H"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
 #include <limits>
+#include <string>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
@@ -71,6 +80,34 @@ namespace
         }
         return n;
     }
+
+    // `stopAfterInitiation N` of the injection dictionary: 0 (off) when
+    // absent
+    Foam::label injectionStopAfterInitiation
+    (
+        const Foam::dictionary& couplingDict
+    )
+    {
+        using namespace Foam;
+
+        const dictionary* dictPtr = couplingDict.findDict("injection");
+        label n = 0;
+        if
+        (
+            dictPtr
+         && dictPtr->readIfPresent("stopAfterInitiation", n)
+         && n < 1
+        )
+        {
+            FatalIOErrorInFunction(*dictPtr)
+                << "Entry 'stopAfterInitiation' in dictionary "
+                << dictPtr->name() << " has value " << n
+                << "; expected a count of DEM steps >= 1 (or no entry: run"
+                << " to endTime)"
+                << exit(FatalIOError);
+        }
+        return n;
+    }
 }
 
 
@@ -105,6 +142,168 @@ void Foam::bpm::injectionTable::writeFileHeader()
 }
 
 
+void Foam::bpm::injectionTable::record
+(
+    const scalar t,
+    const scalar boreholePressure,
+    const scalar nBonds,
+    const scalar nBroken
+)
+{
+    // The pressure as the table holds it (10 digits after the point), so
+    // that the rule sees plotInjection's numbers
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.10e", boreholePressure);
+    const scalar p = std::strtod(text, nullptr);
+
+    if (initialBonds_ < 0)
+    {
+        initialBonds_ = nBonds + nBroken;
+    }
+    rowTime_.append(t);
+    rowPressure_.append(p);
+    rowBroken_.append(nBroken);
+
+    if (breakdownTime_ >= 0)
+    {
+        return;
+    }
+
+    // plotInjection's rule at the new row k: i0 the injection's first
+    // row (p > 0), j the first row of the trailing window
+    const label k = rowPressure_.size() - 1;
+    label i0 = 0;
+    while (i0 <= k && !(rowPressure_[i0] > 0))
+    {
+        ++i0;
+    }
+    if (i0 >= k)
+    {
+        return;
+    }
+    const label j = label
+    (
+        std::lower_bound
+        (
+            rowPressure_.cbegin() + i0,
+            rowPressure_.cbegin() + k + 1,
+            rowPressure_[k] - window_
+        )
+      - rowPressure_.cbegin()
+    );
+    if (j >= k || rowPressure_[k] - rowPressure_[j] <= 0)
+    {
+        return;
+    }
+    const scalar rate =
+        (rowBroken_[k] - rowBroken_[j])/(rowPressure_[k] - rowPressure_[j]);
+    const scalar mean =
+        (rowBroken_[j] - rowBroken_[i0])
+       /max(rowPressure_[j] - rowPressure_[i0], 1e-30);
+    if (rate > jump_*mean && rate > floor_*initialBonds_/1e6)
+    {
+        breakdownTime_ = rowTime_[k];
+        breakdownPressure_ = rowPressure_[k];
+        Info<< "Injection: breakdown at t = " << breakdownTime_
+            << " s, borehole pressure " << breakdownPressure_
+            << " Pa (the break rate over the last " << window_
+            << " Pa is " << rate*1e6 << " per MPa: above " << jump_
+            << " x the mean " << mean*1e6 << " and " << floor_
+            << " x the " << initialBonds_ << " initial bonds per MPa)"
+            << nl << endl;
+    }
+}
+
+
+void Foam::bpm::injectionTable::readEarlierRows(const fvMesh& mesh)
+{
+    // A run from 0 has no earlier rows
+    const scalar tStart = mesh.time().value();
+    if (!(tStart > 0))
+    {
+        return;
+    }
+
+    // (time, p, bonds, broken) of every earlier table, master only
+    List<scalar> t, p, bonds, broken;
+    if (Pstream::master())
+    {
+        const fileName dir
+        (
+            mesh.time().globalPath()/"postProcessing"/"injection"
+        );
+        DynamicList<FixedList<scalar, 4>> rows;
+        for (const fileName& sub : readDir(dir, fileName::DIRECTORY))
+        {
+            IFstream is(dir/sub/"breaks.dat");
+            if (!is.good())
+            {
+                continue;
+            }
+            string line;
+            while (is.getLine(line))
+            {
+                if (line.empty() || line[0] == '#')
+                {
+                    continue;
+                }
+                FixedList<scalar, 4> row;
+                std::istringstream words(line);
+                if
+                (
+                    !(words >> row[0] >> row[1] >> row[2] >> row[3])
+                 || row[0] > tStart*(1 + 1e-12)
+                )
+                {
+                    continue;
+                }
+                rows.append(row);
+            }
+        }
+        // In time order, each time once (a restarted run's table may
+        // repeat the rows of its predecessor's last step)
+        std::stable_sort
+        (
+            rows.begin(), rows.end(),
+            [](const FixedList<scalar, 4>& a, const FixedList<scalar, 4>& b)
+            {
+                return a[0] < b[0];
+            }
+        );
+        for (const auto& row : rows)
+        {
+            if (t.size() && row[0] <= t.last()*(1 + 1e-12))
+            {
+                continue;
+            }
+            t.append(row[0]);
+            p.append(row[1]);
+            bonds.append(row[2]);
+            broken.append(row[3]);
+        }
+    }
+    Pstream::scatter(t);
+    Pstream::scatter(p);
+    Pstream::scatter(bonds);
+    Pstream::scatter(broken);
+
+    forAll(t, i)
+    {
+        record(t[i], p[i], bonds[i], broken[i]);
+    }
+    if (t.size())
+    {
+        Info<< "Injection: " << t.size() << " rows of the earlier tables"
+            << " read back (postProcessing/injection/*/breaks.dat)";
+        if (breakdownTime_ >= 0)
+        {
+            Info<< "; breakdown was at t = " << breakdownTime_ << " s";
+        }
+        Info<< nl << endl;
+    }
+}
+
+
 // * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
 
 Foam::bpm::injectionTable::injectionTable
@@ -125,6 +324,15 @@ Foam::bpm::injectionTable::injectionTable
     initiationFound_(false),
     nScanned_(0),
     endAfterBreaks_(0),
+    stopAfterInitiation_(0),
+    initiationTime_(-1),
+    initiationAtBreakdown_(true),
+    window_(1e5),
+    jump_(10),
+    floor_(0.05),
+    initialBonds_(-1),
+    breakdownTime_(-1),
+    breakdownPressure_(-1),
     nCounted_(0),
     nInjectionBreaks_(0)
 {
@@ -141,11 +349,53 @@ Foam::bpm::injectionTable::injectionTable
     injectionTable(mesh, injectionPatch(couplingDict, mesh))
 {
     endAfterBreaks_ = injectionEndAfterBreaks(couplingDict);
-    if (endAfterBreaks_ > 0 && !active())
+    stopAfterInitiation_ = injectionStopAfterInitiation(couplingDict);
+    if ((endAfterBreaks_ > 0 || stopAfterInitiation_ > 0) && !active())
     {
         FatalIOErrorInFunction(couplingDict)
-            << "endAfterBreaks needs the injection patch" << exit(FatalIOError);
+            << "endAfterBreaks and stopAfterInitiation need the injection"
+            << " patch" << exit(FatalIOError);
     }
+    if (!active())
+    {
+        return;
+    }
+
+    const dictionary& dict = couplingDict.subDict("injection");
+    const word initiation
+    (
+        dict.getOrDefault<word>("initiation", "breakdown")
+    );
+    if (initiation != "breakdown" && initiation != "firstBreak")
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'initiation' in dictionary " << dict.name()
+            << " has value " << initiation << "; expected breakdown or"
+            << " firstBreak" << exit(FatalIOError);
+    }
+    initiationAtBreakdown_ = (initiation == "breakdown");
+
+    if (const dictionary* rulePtr = dict.findDict("breakdown"))
+    {
+        const auto positive = [rulePtr](const word& key, scalar& value,
+                                        const bool zeroOk)
+        {
+            rulePtr->readIfPresent(key, value);
+            if (!std::isfinite(value) || value < 0 || (!zeroOk && value == 0))
+            {
+                FatalIOErrorInFunction(*rulePtr)
+                    << "Entry '" << key << "' in dictionary "
+                    << rulePtr->name() << " has value " << value
+                    << "; expected a finite number "
+                    << (zeroOk ? ">= 0" : "> 0") << exit(FatalIOError);
+            }
+        };
+        positive("window", window_, false);
+        positive("jump", jump_, false);
+        positive("floor", floor_, true);
+    }
+
+    readEarlierRows(mesh);
 }
 
 
@@ -236,6 +486,10 @@ Foam::label Foam::bpm::injectionTable::injectionBreaks
     {
         if (breaks[nCounted_].pressure > 0)
         {
+            if (nInjectionBreaks_ == 0)
+            {
+                initiationTime_ = breaks[nCounted_].time;
+            }
             ++nInjectionBreaks_;
         }
     }
@@ -245,7 +499,35 @@ Foam::label Foam::bpm::injectionTable::injectionBreaks
 
 bool Foam::bpm::injectionTable::endNow(const dem::World& world)
 {
-    return endAfterBreaks_ > 0 && injectionBreaks(world) >= endAfterBreaks_;
+    const label nBreaks = injectionBreaks(world);
+    if (endAfterBreaks_ > 0 && nBreaks >= endAfterBreaks_)
+    {
+        endReason_ =
+            "the injection has broken " + std::to_string(nBreaks)
+          + " bonds (couplingProperties injection endAfterBreaks "
+          + std::to_string(endAfterBreaks_) + ")";
+        return true;
+    }
+    const scalar tInitiation =
+        initiationAtBreakdown_ ? breakdownTime_ : initiationTime_;
+    if (stopAfterInitiation_ > 0 && tInitiation >= 0)
+    {
+        // DEM steps since the initiation, from the times (a restart finds
+        // it again); half a step of slack for the sums of dt
+        const double steps = (world.time() - tInitiation)/world.timeStep();
+        if (steps >= stopAfterInitiation_ - 0.5)
+        {
+            endReason_ =
+                "the DEM is " + std::to_string(std::llround(steps))
+              + " steps past the injection's initiation ("
+              + (initiationAtBreakdown_ ? "breakdown" : "first break")
+              + " at t = " + std::to_string(tInitiation)
+              + " s; couplingProperties injection stopAfterInitiation "
+              + std::to_string(stopAfterInitiation_) + ")";
+            return true;
+        }
+    }
+    return false;
 }
 
 
@@ -259,7 +541,20 @@ void Foam::bpm::injectionTable::write
     const scalar pInitiation
 )
 {
-    if (!active() || !writeToFile())
+    if (!active())
+    {
+        return;
+    }
+
+    record
+    (
+        fileObr_.time().value(),
+        boreholePressure,
+        scalar(nBonds),
+        scalar(nBroken)
+    );
+
+    if (!writeToFile())
     {
         return;
     }

@@ -34,8 +34,35 @@ Description
         patch   borehole;   // the patch whose p is the injection pressure
         endAfterBreaks 2000; // optional: write and end once the injection
                              // has broken this many bonds (past breakdown)
+        stopAfterInitiation 10000; // optional: write and end this many DEM
+                             // steps after the injection's initiation
+        initiation  breakdown; // or firstBreak: what initiation is
+        breakdown            // optional: the breakdown rule's parameters
+        {
+            window  1e5;     // [Pa] of borehole pressure
+            jump    10;      // times the mean rate so far
+            floor   0.05;    // times the initial bonds, per MPa
+        }
     }
     \endverbatim
+    Initiation, where stopAfterInitiation counts from:
+    - breakdown (default): the first row of the table where the break rate
+      dN/dp over the trailing `window` of borehole pressure exceeds both
+      `jump` x the mean rate since the injection began (up to the window)
+      and `floor` x the initial bond count per MPa: plotInjection's rule
+      (tutorials/fracturing/boreholeInjection/plotInjection), evaluated on
+      the same rows (the pressures as written, 10 digits), so the two pick
+      the same row. bpmFoam logs it. On restart the rows up to the start
+      time are read back from postProcessing/injection/<time>/breaks.dat.
+    - firstBreak: the injection's first break event (the first recorded
+      with a borehole pressure above 0, the event whose cell gives
+      pInitiation), found again in the DEM's break log on restart.
+    The run ends at the end of the first fluid step whose DEM time is at
+    least stopAfterInitiation DEM time steps past the initiation's time,
+    so up to one fluid step's sub-cycle later: a count of the breaks at
+    exactly N steps takes the break log's events up to the initiation
+    time + N dt (their times are stored). Either end, whichever comes
+    first.
     Without it nothing is written. A patch that is not in the mesh is a
     FatalIOError naming the keyword. Written by the master process only;
     the pressure is a global (all processors) mean.
@@ -54,6 +81,8 @@ SourceFiles
 #include "surfaceFields.H"
 
 #include "dem/World.hpp"
+
+#include <string>
 
 namespace Foam
 {
@@ -86,6 +115,35 @@ class injectionTable
         //- endAfterBreaks (0: off)
         label endAfterBreaks_;
 
+        //- stopAfterInitiation [DEM steps] (0: off)
+        label stopAfterInitiation_;
+
+        //- Time of the injection's first break event (-1: none yet)
+        scalar initiationTime_;
+
+        //- Initiation is the breakdown (else the first break)
+        bool initiationAtBreakdown_;
+
+        //- The breakdown rule: window [Pa], jump, floor [1/MPa]
+        scalar window_;
+        scalar jump_;
+        scalar floor_;
+
+        //- The table's rows so far (this run's and, on restart, those
+        //  read back): time, borehole pressure (as written), bonds + broken
+        //  of the first row, broken
+        DynamicList<scalar> rowTime_;
+        DynamicList<scalar> rowPressure_;
+        DynamicList<scalar> rowBroken_;
+        scalar initialBonds_;
+
+        //- Time and borehole pressure of the breakdown row (-1: none yet)
+        scalar breakdownTime_;
+        scalar breakdownPressure_;
+
+        //- Why endNow() said yes (empty: it has not)
+        std::string endReason_;
+
         //- Break events counted so far, and those of the injection among
         //  them (recorded with a borehole pressure above 0)
         std::size_t nCounted_;
@@ -98,6 +156,19 @@ class injectionTable
 
         //- For a patch index (-1: off)
         injectionTable(const fvMesh& mesh, const label patchi);
+
+        //- Append a row and apply the breakdown rule to it
+        void record
+        (
+            const scalar t,
+            const scalar boreholePressure,
+            const scalar nBonds,
+            const scalar nBroken
+        );
+
+        //- On restart: the rows up to the start time from the tables of
+        //  the earlier runs (postProcessing/injection/*/breaks.dat)
+        void readEarlierRows(const fvMesh& mesh);
 
 
 public:
@@ -139,9 +210,22 @@ public:
         //  restart)
         label injectionBreaks(const dem::World& world);
 
-        //- Has the injection broken endAfterBreaks bonds (the run then ends
-        //  at this step, written)?
+        //- Has the injection broken endAfterBreaks bonds, or is the DEM
+        //  stopAfterInitiation steps past its first break (the run then
+        //  ends at this step, written)?
         bool endNow(const dem::World& world);
+
+        //- Time of the breakdown row, -1 before it
+        scalar breakdownTime() const
+        {
+            return breakdownTime_;
+        }
+
+        //- Why endNow() said yes, for the log (empty before)
+        const std::string& endReason() const
+        {
+            return endReason_;
+        }
 
         //- One row at the current time
         void write

@@ -62,8 +62,9 @@ Usage
     resistance (permeableUEqn.H, permeablePEqn.H); a borehole patch of p
     may be pressure-controlled (any fixed value) or flow-rate controlled
     (boreholeFlowRate: doc/models/injection.md); couplingProperties'
-    injection { patch ...; endAfterBreaks N; } records the injection and
-    ends the run N breaks after its first.
+    injection { patch ...; endAfterBreaks N; stopAfterInitiation M; }
+    records the injection and ends the run N breaks after its first, or M
+    DEM steps after its first break.
 
 \*---------------------------------------------------------------------------*/
 
@@ -209,10 +210,8 @@ int main(int argc, char *argv[])
 
                 if (injection.endNow(demWorld))
                 {
-                    Info<< "bpmFoam: the injection has broken "
-                        << injection.injectionBreaks(demWorld)
-                        << " bonds (couplingProperties injection"
-                        << " endAfterBreaks): writing and ending at t = "
+                    Info<< "bpmFoam: " << injection.endReason().c_str()
+                        << ": writing and ending at t = "
                         << runTime.timeName() << nl << endl;
                     runTime.writeAndEnd();
                 }
