@@ -13,6 +13,7 @@ License
 #include "OSspecific.H"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -224,7 +225,10 @@ void Foam::bpm::injectionTable::readEarlierRows(const fvMesh& mesh)
         return;
     }
 
-    // (time, p, bonds, broken) of every earlier table, master only
+    // (time, p, bonds, broken) of the earlier tables, master only. Each
+    // table is named by its run's start time; a later one supersedes the
+    // rows of the earlier ones after its start (a run restarted from an
+    // earlier write abandons the rows its predecessor wrote after it)
     List<scalar> t, p, bonds, broken;
     if (Pstream::master())
     {
@@ -232,10 +236,33 @@ void Foam::bpm::injectionTable::readEarlierRows(const fvMesh& mesh)
         (
             mesh.time().globalPath()/"postProcessing"/"injection"
         );
-        DynamicList<FixedList<scalar, 4>> rows;
+        DynamicList<std::pair<scalar, fileName>> tables;
         for (const fileName& sub : readDir(dir, fileName::DIRECTORY))
         {
-            IFstream is(dir/sub/"breaks.dat");
+            scalar t0;
+            if (readScalar(sub, t0) && t0 < tStart*(1 + 1e-12))
+            {
+                tables.append(std::make_pair(t0, dir/sub/"breaks.dat"));
+            }
+        }
+        std::sort
+        (
+            tables.begin(), tables.end(),
+            [](const std::pair<scalar, fileName>& a,
+               const std::pair<scalar, fileName>& b)
+            {
+                return a.first < b.first;
+            }
+        );
+
+        DynamicList<FixedList<scalar, 4>> rows;
+        for (const auto& table : tables)
+        {
+            while (rows.size() && rows.last()[0] > table.first)
+            {
+                rows.remove();
+            }
+            IFstream is(table.second);
             if (!is.good())
             {
                 continue;
@@ -253,6 +280,7 @@ void Foam::bpm::injectionTable::readEarlierRows(const fvMesh& mesh)
                 (
                     !(words >> row[0] >> row[1] >> row[2] >> row[3])
                  || row[0] > tStart*(1 + 1e-12)
+                 || (rows.size() && row[0] <= rows.last()[0])
                 )
                 {
                     continue;
@@ -260,22 +288,8 @@ void Foam::bpm::injectionTable::readEarlierRows(const fvMesh& mesh)
                 rows.append(row);
             }
         }
-        // In time order, each time once (a restarted run's table may
-        // repeat the rows of its predecessor's last step)
-        std::stable_sort
-        (
-            rows.begin(), rows.end(),
-            [](const FixedList<scalar, 4>& a, const FixedList<scalar, 4>& b)
-            {
-                return a[0] < b[0];
-            }
-        );
         for (const auto& row : rows)
         {
-            if (t.size() && row[0] <= t.last()*(1 + 1e-12))
-            {
-                continue;
-            }
             t.append(row[0]);
             p.append(row[1]);
             bonds.append(row[2]);
@@ -294,7 +308,8 @@ void Foam::bpm::injectionTable::readEarlierRows(const fvMesh& mesh)
     if (t.size())
     {
         Info<< "Injection: " << t.size() << " rows of the earlier tables"
-            << " read back (postProcessing/injection/*/breaks.dat)";
+            << " read back (postProcessing/injection/<start time>/"
+            << "breaks.dat)";
         if (breakdownTime_ >= 0)
         {
             Info<< "; breakdown was at t = " << breakdownTime_ << " s";
