@@ -1,0 +1,195 @@
+"""The results of one fracturing run (a bpmFoam case with an injection),
+for plotFracture and the studies' summaries (tutorials/fracturing/*).
+
+Run(case):
+  breakdown()  plotInjection's breakdown.dat: {quantity: value}
+  table()      bpmFoam's injection table breaks.dat (Time, boreholePressure,
+               bonds, broken, tension, shear, pInitiation)
+  breaks()     the break log of the last DEM state, in time order:
+               {time, centre, pressure, mode}
+  bore()       (x, y, radius) of the bore (demProperties sample/borehole)
+  box()        (min, max) of the sample (demProperties sample)
+  stresses()   (SH, Sh, Sv) [Pa]
+  induced(tEnd=inf)   the injection's breaks (recorded with a bore
+               pressure > 0) up to time tEnd
+  crackAngle(points)  orientation of a point set about the bore: the
+               principal axis of the centres' second moment in the x-y
+               plane, against x (S_H), in [0, 90] deg
+"""
+import glob
+import math
+import os
+import re
+import subprocess
+
+import numpy as np
+
+
+def entry(path, name):
+    return subprocess.run(["foamDictionary", "-entry", name, "-value", path],
+                          check=True, capture_output=True, text=True
+                          ).stdout.strip()
+
+
+def vector(text):
+    return [float(v) for v in text.strip("()").split()]
+
+
+class Run:
+    def __init__(self, case):
+        self.case = case
+        self.dem = os.path.join(case, "constant/demProperties")
+        self.out = os.path.join(case, "postProcessing/injection/0")
+
+    def breakdown(self):
+        bd = {}
+        for line in open(os.path.join(self.out, "breakdown.dat")):
+            if not line.startswith("#"):
+                k, v, _ = line.split("\t")
+                bd[k] = float(v)
+        return bd
+
+    def table(self):
+        return np.loadtxt(os.path.join(self.out, "breaks.dat"), comments="#")
+
+    def lastState(self):
+        states = glob.glob(os.path.join(self.case, "[0-9]*/uniform/dem.h5"))
+        if not states:
+            raise SystemExit("fracturing: %s: no DEM state" % self.case)
+        return sorted(states, key=lambda p: float(p.split("/")[-3]))[-1]
+
+    def breaks(self):
+        import h5py
+        with h5py.File(self.lastState(), "r") as f:
+            g = f["breaks"]
+            b = {k: g[k][:] for k in ("time", "centre", "pressure", "mode")}
+        order = np.argsort(b["time"], kind="stable")
+        return {k: v[order] for k, v in b.items()}
+
+    def bore(self):
+        cx, cy = vector(entry(self.dem, "sample/borehole/centre"))
+        return cx, cy, float(entry(self.dem, "sample/borehole/radius"))
+
+    def box(self):
+        return (np.array(vector(entry(self.dem, "sample/min"))),
+                np.array(vector(entry(self.dem, "sample/max"))))
+
+    def stresses(self):
+        return tuple(float(entry(self.dem, k)) for k in ("SH", "Sh", "Sv"))
+
+    def induced(self, tEnd=math.inf):
+        b = self.breaks()
+        keep = (b["pressure"] > 0) & (b["time"] <= tEnd)
+        return {k: v[keep] for k, v in b.items()}
+
+    def crackAngle(self, points):
+        if len(points) < 3:
+            return float("nan")
+        cx, cy, _ = self.bore()
+        x, y = points[:, 0] - cx, points[:, 1] - cy
+        M = np.array([[np.mean(x*x), np.mean(x*y)],
+                      [np.mean(x*y), np.mean(y*y)]])
+        val, vec = np.linalg.eigh(M)
+        v = vec[:, np.argmax(val)]
+        return math.degrees(math.atan2(abs(v[1]), abs(v[0])))
+
+    def sampleBox(self):
+        """(lo, hi, mean diameter) of the sample: its six walls and
+        particles in constant/sample.h5"""
+        import h5py
+        with h5py.File(os.path.join(self.case, "constant/sample.h5"),
+                       "r") as f:
+            p = f["walls/point"][()]
+            r = f["particles/radius"][()]
+        lo = np.array([p[0][0], p[2][1], p[4][2]])
+        hi = np.array([p[1][0], p[3][1], p[5][2]])
+        return lo, hi, 2.0*float(np.mean(r))
+
+    def nMax(self):
+        """the DUI's finest level: the largest n for which the sample's
+        shortest side over 2^n is at least the mean particle diameter (as
+        the microcrack studies, tutorials/microcracks/studyTool nMax)"""
+        lo, hi, d = self.sampleBox()
+        n = 0
+        while float(min(hi - lo))/2**(n + 1) >= d:
+            n += 1
+        return n
+
+    def dui(self, points, name, nMax=None):
+        """bpmDUI of the points (bond centres) mapped affinely from the
+        sample's box onto a cube of its shortest side (2^n x 2^n x 2^n
+        sub-boxes of the slab: the microcrack studies' mapping); the
+        output postProcessing/DUI/<name>.{dat,png} of the case. nan for
+        no point."""
+        if len(points) == 0:
+            return float("nan")
+        lo, hi, d = self.sampleBox()
+        side = hi - lo
+        L = float(side.min())
+        cube = lo + (np.asarray(points) - lo)*(L/side)
+        csv = os.path.abspath(os.path.join(self.case, name + "Cube.csv"))
+        with open(csv, "w") as f:
+            f.write("x,y,z\n")
+            for q in cube:
+                f.write("%.17g,%.17g,%.17g\n" % tuple(q))
+        n = self.nMax() if nMax is None else nMax
+        log = subprocess.run(
+            ["bpmDUI", "-case", self.case, "-points", csv, "-box",
+             "%.17g %.17g %.17g %.17g" % (lo[0], lo[1], lo[2], L),
+             "-diameter", "%.17g" % d, "-nMax", str(n), "-name", name],
+            capture_output=True, text=True)
+        if log.returncode != 0:
+            raise SystemExit("fracturing: bpmDUI failed on %s:\n%s"
+                             % (csv, log.stdout + log.stderr))
+        last = [l for l in log.stdout.splitlines() if l.startswith("DUI = ")]
+        return float(last[-1].split("=")[1])
+
+    def log(self):
+        return open(os.path.join(self.case, "log.bpmFoam")).read()
+
+    def demTimeStep(self):
+        """the DEM time step [s] (bpmFoam's 'DEM: N steps of dt s' lines)"""
+        m = re.findall(r"DEM: \d+ steps of ([0-9.eE+-]+) s", self.log())
+        if not m:
+            raise SystemExit("fracturing: %s: no DEM step in log.bpmFoam"
+                             % self.case)
+        return float(m[-1])
+
+    def stepsPerFluidStep(self):
+        m = re.findall(r"DEM: (\d+) steps of", self.log())
+        return max(int(v) for v in m)
+
+    def loggedBreakdown(self):
+        """bpmFoam's breakdown time (its 'Injection: breakdown at t = ...'
+        line, the injection's online pick of plotInjection's rule); nan
+        without one"""
+        m = re.findall(r"Injection: breakdown at t = ([0-9.eE+-]+) s",
+                       self.log())
+        return float(m[0]) if m else float("nan")
+
+    def endTime(self):
+        """the time at which bpmFoam ended the run by the injection's
+        control (nan: it ran to endTime)"""
+        m = re.findall(r"writing and ending at t = ([0-9.eE+-]+)", self.log())
+        return float(m[-1]) if m else float("nan")
+
+    def wallError(self):
+        """largest relative error of the six wall stresses at tInject"""
+        SH, Sh, Sv = self.stresses()
+        tInject = float(entry(os.path.join(self.case, "0/p"), "tInject"))
+        w = np.loadtxt(os.path.join(self.case,
+                                    "postProcessing/dem/0/walls.dat"),
+                       comments="#")
+        row = w[np.argmin(abs(w[:, 0] - tInject))]
+        targets = [SH, SH, Sh, Sh, Sv, Sv]
+        return max(abs(row[2 + i]/targets[i] - 1) for i in range(6))
+
+    def inducedAfter(self, steps):
+        """the injection's breaks up to `steps` DEM steps after the
+        breakdown (plotInjection's breakdownTime): the paper's induced
+        cracks 'when the fracturing process runs 10,000 steps after the
+        crack initiation'"""
+        tb = self.breakdown()["breakdownTime"]
+        if not np.isfinite(tb):
+            return self.induced(-math.inf)
+        return self.induced(tb + (steps + 0.5)*self.demTimeStep())
