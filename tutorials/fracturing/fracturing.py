@@ -15,6 +15,13 @@ Run(case):
   crackAngle(points)  orientation of a point set about the bore: the
                principal axis of the centres' second moment in the x-y
                plane, against x (S_H), in [0, 90] deg
+  penetration()  the pore pressure's reach into the intact rock: the
+               volume mean of p over the cells within one bore radius of
+               the bore wall (a < r < 2a), over the bore pressure, at the
+               last write before the injection's first break (later, the
+               cracks conduct)
+readField(path)  the internalField of an OpenFOAM field file (ascii or
+               binary) as a numpy array
 """
 import glob
 import math
@@ -29,6 +36,25 @@ def entry(path, name):
     return subprocess.run(["foamDictionary", "-entry", name, "-value", path],
                           check=True, capture_output=True, text=True
                           ).stdout.strip()
+
+
+def readField(path):
+    """internalField of an OpenFOAM field file, ascii or binary"""
+    b = open(path, "rb").read()
+    i = b.find(b"internalField")
+    m = re.search(rb"internalField\s+nonuniform\s+List<(\w+)>\s*(\d+)\s*\(",
+                  b[i:i + 200])
+    if not m:
+        raise SystemExit("fracturing: %s: no nonuniform internalField" % path)
+    nc = {b"scalar": 1, b"vector": 3, b"symmTensor": 6}[m.group(1)]
+    n = int(m.group(2))
+    start = i + m.end()
+    if re.search(rb"format\s+binary", b[:2000]):
+        a = np.frombuffer(b[start:start + 8*n*nc], dtype=np.float64)
+    else:
+        txt = b[start:].split(b")\n;")[0].replace(b"(", b" ").replace(b")", b" ")
+        a = np.array(txt.split(), dtype=float)
+    return a.reshape(n, nc) if nc > 1 else a
 
 
 def vector(text):
@@ -193,3 +219,27 @@ class Run:
         if not np.isfinite(tb):
             return self.induced(-math.inf)
         return self.induced(tb + (steps + 0.5)*self.demTimeStep())
+
+    def penetration(self):
+        ind = self.induced()
+        tb = float(ind["time"][0]) if len(ind["time"]) else math.inf
+        table = self.table()
+        times = sorted((t for t in os.listdir(self.case)
+                        if re.fullmatch(r"[0-9.e-]+", t)
+                        and 0 < float(t) < tb), key=float)
+        if not times:
+            return float("nan")
+        t = times[-1]
+        pBore = table[np.argmin(abs(table[:, 0] - float(t))), 1]
+        if not pBore > 0:
+            return float("nan")
+        subprocess.run(["postProcess", "-case", self.case, "-time", t,
+                        "-funcs", "(writeCellCentres writeCellVolumes)"],
+                       check=True, capture_output=True)
+        C = readField(os.path.join(self.case, t, "C"))
+        V = readField(os.path.join(self.case, t, "V"))
+        p = readField(os.path.join(self.case, t, "p"))
+        cx, cy, R = self.bore()
+        r = np.hypot(C[:, 0] - cx, C[:, 1] - cy)
+        ring = (r > R) & (r < 2*R)
+        return float(np.sum(p[ring]*V[ring])/np.sum(V[ring])/pBore)
