@@ -204,9 +204,8 @@ void Foam::bpm::injectionTable::record
     if (rate > jump_*mean && rate > floor_*initialBonds_/1e6)
     {
         breakdownTime_ = rowTime_[k];
-        breakdownPressure_ = rowPressure_[k];
         Info<< "Injection: breakdown at t = " << breakdownTime_
-            << " s, borehole pressure " << breakdownPressure_
+            << " s, borehole pressure " << rowPressure_[k]
             << " Pa (the break rate over the last " << window_
             << " Pa is " << rate*1e6 << " per MPa: above " << jump_
             << " x the mean " << mean*1e6 << " and " << floor_
@@ -337,17 +336,15 @@ Foam::bpm::injectionTable::injectionTable
     patchi_(patchi),
     initiationCell_(-1),
     initiationFound_(false),
-    nScanned_(0),
     endAfterBreaks_(0),
     stopAfterInitiation_(0),
-    initiationTime_(-1),
+    initiationEvent_(-1),
     initiationAtBreakdown_(true),
     window_(1e5),
     jump_(10),
     floor_(0.05),
     initialBonds_(-1),
     breakdownTime_(-1),
-    breakdownPressure_(-1),
     nCounted_(0),
     nInjectionBreaks_(0)
 {
@@ -392,7 +389,7 @@ Foam::bpm::injectionTable::injectionTable
 
     if (const dictionary* rulePtr = dict.findDict("breakdown"))
     {
-        const auto positive = [rulePtr](const word& key, scalar& value,
+        const auto readRuleEntry = [rulePtr](const word& key, scalar& value,
                                         const bool zeroOk)
         {
             rulePtr->readIfPresent(key, value);
@@ -405,9 +402,9 @@ Foam::bpm::injectionTable::injectionTable
                     << (zeroOk ? ">= 0" : "> 0") << exit(FatalIOError);
             }
         };
-        positive("window", window_, false);
-        positive("jump", jump_, false);
-        positive("floor", floor_, true);
+        readRuleEntry("window", window_, false);
+        readRuleEntry("jump", jump_, false);
+        readRuleEntry("floor", floor_, true);
     }
 
     readEarlierRows(mesh);
@@ -446,34 +443,24 @@ Foam::scalar Foam::bpm::injectionTable::initiationPressure
         return std::numeric_limits<scalar>::quiet_NaN();
     }
 
-    const auto& breaks = world.breaks();
-    if (!initiationFound_)
+    // The injection's first event, found by the count's scan (every
+    // processor holds the whole break log: the DEM is replicated)
+    injectionBreaks(world);
+    if (initiationEvent_ < 0)
     {
-        // Every processor holds the whole break log (the DEM is
-        // replicated): the same first event everywhere
-        for (; nScanned_ < breaks.size(); ++nScanned_)
-        {
-            const auto& e = breaks[nScanned_];
-            if (e.pressure > 0)
-            {
-                initiationFound_ = true;
-                labelList cell
-                (
-                    1,
-                    p.mesh().findCell
-                    (
-                        point(e.centre.x, e.centre.y, e.centre.z)
-                    )
-                );
-                couplingParticles::keepLowestProcessor(cell);
-                initiationCell_ = cell[0];
-                break;
-            }
-        }
+        return std::numeric_limits<scalar>::quiet_NaN();
     }
     if (!initiationFound_)
     {
-        return std::numeric_limits<scalar>::quiet_NaN();
+        const auto& e = world.breaks()[initiationEvent_];
+        labelList cell
+        (
+            1,
+            p.mesh().findCell(point(e.centre.x, e.centre.y, e.centre.z))
+        );
+        couplingParticles::keepLowestProcessor(cell);
+        initiationCell_ = cell[0];
+        initiationFound_ = true;
     }
 
     // Outside the mesh on every processor: nan
@@ -503,7 +490,7 @@ Foam::label Foam::bpm::injectionTable::injectionBreaks
         {
             if (nInjectionBreaks_ == 0)
             {
-                initiationTime_ = breaks[nCounted_].time;
+                initiationEvent_ = label(nCounted_);
             }
             ++nInjectionBreaks_;
         }
@@ -524,7 +511,9 @@ bool Foam::bpm::injectionTable::endNow(const dem::World& world)
         return true;
     }
     const scalar tInitiation =
-        initiationAtBreakdown_ ? breakdownTime_ : initiationTime_;
+        initiationAtBreakdown_ ? breakdownTime_
+      : initiationEvent_ >= 0 ? world.breaks()[initiationEvent_].time
+      : -1;
     if (stopAfterInitiation_ > 0 && tInitiation >= 0)
     {
         // DEM steps since the initiation, from the times (a restart finds

@@ -106,11 +106,8 @@ class injectionTable
         //  (-1: not found yet, or on another processor)
         label initiationCell_;
 
-        //- Whether that break has been found (on any processor)
+        //- Whether that break's cell has been looked for
         bool initiationFound_;
-
-        //- Break events looked at so far
-        std::size_t nScanned_;
 
         //- endAfterBreaks (0: off)
         label endAfterBreaks_;
@@ -118,8 +115,9 @@ class injectionTable
         //- stopAfterInitiation [DEM steps] (0: off)
         label stopAfterInitiation_;
 
-        //- Time of the injection's first break event (-1: none yet)
-        scalar initiationTime_;
+        //- Index in the break log of the injection's first break event
+        //  (-1: none yet)
+        label initiationEvent_;
 
         //- Initiation is the breakdown (else the first break)
         bool initiationAtBreakdown_;
@@ -137,9 +135,8 @@ class injectionTable
         DynamicList<scalar> rowBroken_;
         scalar initialBonds_;
 
-        //- Time and borehole pressure of the breakdown row (-1: none yet)
+        //- Time of the breakdown row (-1: none yet)
         scalar breakdownTime_;
-        scalar breakdownPressure_;
 
         //- Why endNow() said yes (empty: it has not)
         std::string endReason_;
@@ -211,15 +208,9 @@ public:
         label injectionBreaks(const dem::World& world);
 
         //- Has the injection broken endAfterBreaks bonds, or is the DEM
-        //  stopAfterInitiation steps past its first break (the run then
+        //  stopAfterInitiation steps past its initiation (the run then
         //  ends at this step, written)?
         bool endNow(const dem::World& world);
-
-        //- Time of the breakdown row, -1 before it
-        scalar breakdownTime() const
-        {
-            return breakdownTime_;
-        }
 
         //- Why endNow() said yes, for the log (empty before)
         const std::string& endReason() const

@@ -64,7 +64,7 @@ Usage
     (boreholeFlowRate: doc/models/injection.md); couplingProperties'
     injection { patch ...; endAfterBreaks N; stopAfterInitiation M; }
     records the injection and ends the run N breaks after its first, or M
-    DEM steps after its first break.
+    DEM steps after its initiation (its breakdown; injectionTable.H).
 
 \*---------------------------------------------------------------------------*/
 
