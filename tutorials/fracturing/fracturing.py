@@ -22,6 +22,10 @@ Run(case):
                cracks conduct)
 readField(path)  the internalField of an OpenFOAM field file (ascii or
                binary) as a numpy array
+readTable(path)  a summary's table (a '# name ...' or '# line ...' header
+               line, tab-separated rows) as a list of {column: text}
+Check          the studies' pass/fail checks: expect(cond, what), the
+               per-run checks of a study's row (runChecks), finish()
 """
 import glob
 import math
@@ -243,3 +247,77 @@ class Run:
         r = np.hypot(C[:, 0] - cx, C[:, 1] - cy)
         ring = (r > R) & (r < 2*R)
         return float(np.sum(p[ring]*V[ring])/np.sum(V[ring])/pBore)
+
+
+def readTable(path):
+    """rows of a summary's table: the last '# <word> ...' comment line
+    names the columns"""
+    rows, cols = [], None
+    for line in open(path):
+        if line.startswith("#"):
+            words = line[1:].split()
+            if words and words[0] in ("name", "fluid", "line"):
+                cols = words
+            continue
+        if line.strip():
+            rows.append(dict(zip(cols, line.split())))
+    return rows
+
+
+class Check:
+    """pass/fail lines 'check: pass: ...' / 'check: FAIL: ...'; finish()
+    prints the verdict and exits 1 on any failure"""
+
+    def __init__(self):
+        self.failed = []
+
+    def expect(self, cond, what):
+        print(("check: pass: " if cond else "check: FAIL: ") + what)
+        if not cond:
+            self.failed.append(what)
+
+    def runChecks(self, r, ref):
+        """a study's checks of one run (a row of its table.dat: name,
+        wallErr, pb, tb, tbLog [ms], steps, stepsAfter, stepsPerFluidStep,
+        induced, inducedDUI), ref: {name: p_b [MPa]} of this machine's
+        reference runs:
+          1. the servo walls within 2 % of their stresses when the
+             injection begins
+          2. breakdown found (plotInjection's rule), and bpmFoam's online
+             pick of it the same row: |tbLog - tb| below a tenth of a
+             fluid step (2 us)
+          3. the run ended by stopAfterInitiation: between N - 1/2 and
+             N - 1/2 + one fluid step's sub-cycle (+1) DEM steps after
+             the breakdown
+          4. at least 50 induced cracks N steps after breakdown, their DUI
+             in (0, 1]
+          5. p_b within 12 % of the reference (the runs are deterministic;
+             the band is for another machine's round-off, amplified by the
+             chaotic crack growth, as in boreholeInjection/check)"""
+        g = lambda k: float(r[k])
+        n = r["name"]
+        self.expect(g("wallErr") < 0.02, "%s: walls at the injection's start"
+                    " within %.2g %% of their targets" % (n, 100*g("wallErr")))
+        self.expect(g("pb") == g("pb") and g("pb") > 0,
+                    "%s: breakdown at %.2f MPa" % (n, g("pb")))
+        self.expect(abs(g("tbLog") - g("tb")) < 2e-3,
+                    "%s: bpmFoam's breakdown pick at %.5f ms, plotInjection's"
+                    " at %.5f ms" % (n, g("tbLog"), g("tb")))
+        N = g("steps")
+        self.expect(N - 0.5 <= g("stepsAfter")
+                    <= N - 0.5 + g("stepsPerFluidStep") + 1,
+                    "%s: ended %.1f DEM steps after breakdown"
+                    " (stopAfterInitiation %d, %d steps per fluid step)"
+                    % (n, g("stepsAfter"), N, g("stepsPerFluidStep")))
+        self.expect(g("induced") >= 50 and 0 < g("inducedDUI") <= 1,
+                    "%s: %d induced cracks %d steps after breakdown, DUI %.3f"
+                    % (n, g("induced"), N, g("inducedDUI")))
+        if n in ref:
+            self.expect(abs(g("pb")/ref[n] - 1) < 0.12,
+                        "%s: p_b %.2f MPa within 12 %% of the reference"
+                        " %.2f MPa" % (n, g("pb"), ref[n]))
+
+    def finish(self):
+        print("check: %s" % ("PASS" if not self.failed
+                             else "FAIL (%d)" % len(self.failed)))
+        raise SystemExit(1 if self.failed else 0)
