@@ -30,7 +30,11 @@ Description
     the installation of genesis (the locked-in stress) depends on the
     contact modulus: a case that includes calibratedProperties and runs
     bpmGenerateSample and bpmLabTest reproduces the last iteration bit for
-    bit.
+    bit. With a \c microcracks dictionary in calibrationProperties
+    (bpmMicrocracks' entries) every iteration's sample gets those natural
+    microcracks before its lab tests (dem::placeMicrocracks): the sample is
+    calibrated microcracked, and a case adds bpmMicrocracks with the same
+    entries to reproduce it.
 
     Knobs (calibrationUpdate.H): Ec and Eb scaled together (E), the
     contact and bond kn/ks (nu), every bond strength scaled by one factor
@@ -76,7 +80,9 @@ Usage
 
 #include "dem/Genesis.hpp"
 #include "dem/LabTest.hpp"
+#include "dem/Microcracks.hpp"
 #include "dem/World.hpp"
+#include "dem/analysis/Dui.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -157,6 +163,8 @@ struct iterationRecord
     scalar bulkDensity = 0;
     label nParticles = 0;
     label nBonds = 0;
+    label microcracks = 0;      //!< bonds deleted by the microcracks
+    scalar microcrackDUI = 0;   //!< their DUI over the sample's cube
     scalar seconds = 0;
     scalar errE = 0, errNu = 0, errUCS = 0, errT = 0, errRho = 0;
 };
@@ -185,11 +193,13 @@ void writeIterations
         << "# errors: relative (E, UCS, T, rho: x/target - 1), absolute"
         << " (nu: x - target)" << nl
         << "# units: - Pa Pa - - Pa Pa - kg/m3 Pa - Pa Pa - kg/m3 - - - - -"
-        << " - s" << nl
+        << " - s - -" << nl
+        << "# microcracks: bonds deleted by calibrationProperties'"
+        << " microcracks (0: none), microcrackDUI their DUI" << nl
         << "# iteration\tEc\tEb\tknksContact\tknksBond\tsigmaC\tcohesion\t"
         << "ratioKnob\tparticleDensity\tE\tnu\tUCS\tT\tUCSoverT\t"
         << "bulkDensity\terrE\terrNu\terrUCS\terrT\terrRho\tporosity\t"
-        << "seconds" << nl;
+        << "seconds\tmicrocracks\tmicrocrackDUI" << nl;
 
     for (std::size_t i = 0; i < it.size(); ++i)
     {
@@ -204,7 +214,8 @@ void writeIterations
             << tab << r.p.UCS << tab << r.p.T << tab << r.p.UCS/r.p.T << tab
             << r.bulkDensity << tab << r.errE << tab << r.errNu << tab
             << r.errUCS << tab << r.errT << tab << r.errRho << tab
-            << r.porosity << tab << r.seconds << nl;
+            << r.porosity << tab << r.seconds << tab << r.microcracks << tab
+            << r.microcrackDUI << nl;
     }
 }
 
@@ -215,7 +226,8 @@ void writeCalibrated
     const fileName& caseDir,
     const iterationRecord& r,
     const label iteration,
-    const word& status
+    const word& status,
+    const dictionary* microcracks
 )
 {
     OFstream os(file);
@@ -231,7 +243,23 @@ void writeCalibrated
         << " merges the sub-dictionaries):" << nl
         << "//     #include \"calibratedProperties\"" << nl
         << "// With the same sample entries and seed, bpmGenerateSample and"
-        << " bpmLabTest reproduce these values." << nl << nl;
+        << " bpmLabTest reproduce these values." << nl;
+    if (microcracks)
+    {
+        os  << "// Calibrated with natural microcracks: " << r.microcracks
+            << " of " << r.nBonds << " bonds deleted (DUI "
+            << r.microcrackDUI << "), by calibrationProperties' microcracks"
+            << nl << "// entries; bpmMicrocracks with the same entries in"
+            << " constant/microcrackProperties, after" << nl
+            << "// bpmGenerateSample, gives the calibrated sample:" << nl;
+        for (const entry& e : *microcracks)
+        {
+            OStringStream es;
+            es << e;
+            os  << "//     " << es.str().c_str();
+        }
+    }
+    os  << nl;
 
     // Every digit, so that the case reads back the same doubles
     os.precision(17);
@@ -475,6 +503,39 @@ int main(int argc, char *argv[])
             rec.nParticles = label(report.nParticles);
             rec.nBonds = label(report.nBonds);
 
+            // The natural microcracks, as bpmMicrocracks places them in
+            // the written sample (initialised, then the ellipsoids)
+            if (calib.microcracksActive)
+            {
+                const dictionary& md = calib.subDict("microcracks");
+                const dem::MicrocrackParameters mp =
+                    bpm::microcrackParameters(calib.microcracks, md, sample);
+                sample.initialise();
+                const dem::MicrocrackReport mr =
+                    dem::placeMicrocracks(sample, mp);
+                if (!mr.targetMet)
+                {
+                    FatalIOErrorInFunction(md)
+                        << "Iteration " << iter << ": only "
+                        << label(mr.deleted) << " of " << label(mp.targetBonds)
+                        << " bonds deleted after " << label(mr.drawn)
+                        << " ellipsoids (raise aMax or lower the target)"
+                        << nl << exit(FatalIOError);
+                }
+                const dem::Vec3 span = mp.hi - mp.lo;
+                const double L = std::max(span.x, std::max(span.y, span.z));
+                rec.microcracks = label(mr.deleted);
+                rec.microcrackDUI = dem::analysis::distributionUniformityIndex
+                (
+                    mr.deletedCentres, mp.lo, L, int(calib.microcracks.nMax)
+                ).dui;
+                Info<< "    microcracks: " << bpm::microcrackSummary(mp).c_str()
+                    << ": " << rec.microcracks << " of " << rec.nBonds
+                    << " bonds deleted by " << label(mr.counted)
+                    << " ellipsoids, DUI " << rec.microcrackDUI << " (nMax "
+                    << calib.microcracks.nMax << ")" << nl;
+            }
+
             if (iter == 1)
             {
                 bpm::checkLabTestGeometry
@@ -659,8 +720,14 @@ int main(int argc, char *argv[])
             << "# case " << runTime.globalPath() << nl
             << "# iterations " << nIter << "; converged " << label(converged)
             << "; ratio knob " << knobName << " = " << last.k.q
-            << "; T from " << tensileName << nl
-            << "# quantity\ttarget\tachieved\terror\ttolerance\terrorKind"
+            << "; T from " << tensileName << nl;
+        if (calib.microcracksActive)
+        {
+            os  << "# microcracks " << last.microcracks << " of "
+                << last.nBonds << " bonds deleted, DUI " << last.microcrackDUI
+                << " (nMax " << calib.microcracks.nMax << ")" << nl;
+        }
+        os  << "# quantity\ttarget\tachieved\terror\ttolerance\terrorKind"
             << nl;
         for (const resultRow& r : rows)
         {
@@ -672,7 +739,8 @@ int main(int argc, char *argv[])
     writeCalibrated
     (
         runTime.constantPath()/"calibratedProperties", runTime.globalPath(),
-        last, nIter, status
+        last, nIter, status,
+        calib.microcracksActive ? &calib.subDict("microcracks") : nullptr
     );
 
     Info<< "Calibration: " << status.c_str() << " after " << nIter

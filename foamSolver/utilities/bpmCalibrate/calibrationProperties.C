@@ -215,6 +215,19 @@ Foam::bpm::calibrationProperties::calibrationProperties(const Time& runTime)
     (
         subOrEmptyDict(word(labTestTypeNames[tensileTest]) + "Coeffs")
     );
+
+    if (found("microcracks"))
+    {
+        if (!isDict("microcracks"))
+        {
+            FatalIOErrorInFunction(*this)
+                << "Entry 'microcracks' in " << name() << " is not a"
+                << " dictionary (bpmMicrocracks' entries)" << nl
+                << exit(FatalIOError);
+        }
+        microcracksActive = true;
+        microcracks = readMicrocrackSettings(subDict("microcracks"));
+    }
 }
 
 

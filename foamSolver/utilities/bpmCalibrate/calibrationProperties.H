@@ -45,6 +45,17 @@ Usage
 
     uniaxialCompressionCoeffs { strainRate 2; }   // as labTestProperties
     directTensionCoeffs       { strainRate 2; }
+
+    microcracks                         // optional: calibrate the sample
+    {                                   // with these natural microcracks
+        targetFraction  0.1;            // bpmMicrocracks' entries
+        aMax            2e-3;           // (microcrackProperties)
+        aspect          0.2;
+        clustering      0.98;
+        clusterSpread   1.5e-3;
+        seed            5;
+        nMax            3;              // DUI levels of the report
+    }
     \endverbatim
 
     \table
@@ -58,7 +69,16 @@ Usage
         ratioMin, ratioMax | 0 < min < max                      | no | knob's: 0.1-10, 0.01-1, 0.02-1
         stiffnessRatioMin, stiffnessRatioMax | 0 < min < max    | no | 1, 10
         <test>Coeffs      | bpmLabTest's coefficients           | no | bpmLabTest's
+        microcracks       | bpmMicrocracks' entries, placed in every iteration's sample | no | none
     \endtable
+
+    With \c microcracks every iteration's sample gets them after genesis
+    (dem::placeMicrocracks, as bpmMicrocracks does to constant/sample.h5),
+    before its lab tests: the micro-parameters are calibrated for the
+    microcracked rock, as the paper adjusts its 12 samples "to eliminate
+    this impact". A case that includes calibratedProperties and runs
+    bpmGenerateSample, bpmMicrocracks with the same entries and bpmLabTest
+    reproduces the last iteration.
 
 SourceFiles
     calibrationProperties.C
@@ -70,6 +90,7 @@ SourceFiles
 
 #include "IOdictionary.H"
 #include "bpmFoamCompat.H"
+#include "microcrackDictionaryReaders.H"
 
 #include "dem/LabTest.hpp"
 
@@ -136,6 +157,10 @@ public:
         //- The lab test coefficients (<test>Coeffs, bpmLabTest's readers)
         dem::LabTestParameters uniaxial;
         dem::LabTestParameters tension;
+
+        //- The microcracks of every iteration's sample (if active)
+        bool microcracksActive = false;
+        microcrackSettings microcracks;
 
 
     // Constructors

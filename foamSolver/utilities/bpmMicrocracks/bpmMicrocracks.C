@@ -36,17 +36,8 @@ Usage
     nMax            6;      // DUI levels
     \endverbatim
 
-    \table
-        Property       | Description                         | Required | Default
-        targetBonds    | bonds to delete                     | one of   |
-        targetFraction | fraction of the sample's bonds      | the two  |
-        aMax           | largest semi-axis [m]               | yes |
-        aspect         | c/min(a, b)                         | yes |
-        clustering     | probability of a clustered centre   | no  | 0
-        clusterSpread  | std of a clustered centre [m]       | no  | aMax
-        seed           | random seed                         | no  | 1
-        nMax           | DUI levels                          | no  | 6
-    \endtable
+    The entries, their defaults and checks: coupling/microcracks/
+    microcrackDictionaryReaders.H (shared with bpmCalibrate's microcracks).
 
     Options: \c -state \<file\> (default constant/sample.h5).
 
@@ -59,6 +50,7 @@ Usage
 #include "OSspecific.H"
 
 #include "demDictionaryReaders.H"
+#include "microcrackDictionaryReaders.H"
 
 #include "dem/Microcracks.hpp"
 #include "dem/World.hpp"
@@ -124,74 +116,11 @@ int main(int argc, char *argv[])
     }
     const label nBonds0 = label(world.nBonds());
 
-    auto positive = [](const scalar v) { return v > 0; };
-    dem::MicrocrackParameters mp;
-    if (dict.found("targetBonds") == dict.found("targetFraction"))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Give exactly one of targetBonds and targetFraction"
-            << exit(FatalIOError);
-    }
-    if (dict.found("targetBonds"))
-    {
-        const label n = dict.get<label>("targetBonds");
-        if (n < 1 || n > nBonds0)
-        {
-            bpm::invalidEntry
-            (
-                dict, "targetBonds", n,
-                "1 .. the sample's " + Foam::name(nBonds0) + " bonds"
-            );
-        }
-        mp.targetBonds = std::size_t(n);
-    }
-    else
-    {
-        const scalar f = bpm::getChecked
-        (
-            dict, "targetFraction",
-            [](const scalar v) { return v > 0 && v <= 1; },
-            "a fraction in (0, 1]"
-        );
-        mp.targetBonds = std::size_t(std::llround(f*nBonds0));
-    }
-    mp.aMax = bpm::getChecked(dict, "aMax", positive, "a length > 0 [m]");
-    mp.aspect = bpm::getChecked
-    (
-        dict, "aspect", [](const scalar v) { return v > 0 && v <= 1; },
-        "c/min(a, b) in (0, 1]"
-    );
-    mp.clustering = bpm::getCheckedOrDefault
-    (
-        dict, "clustering", 0, [](const scalar v) { return v >= 0 && v <= 1; },
-        "a probability in [0, 1]"
-    );
-    mp.clusterSpread = bpm::getCheckedOrDefault
-    (
-        dict, "clusterSpread", mp.aMax, positive, "a length > 0 [m]"
-    );
-    const label seed = dict.getOrDefault<label>("seed", 1);
-    if (seed < 0)
-    {
-        bpm::invalidEntry(dict, "seed", seed, "a seed >= 0");
-    }
-    mp.seed = std::uint64_t(seed);
-    const label nMax = dict.getOrDefault<label>("nMax", 6);
-    if (nMax < 1 || nMax > 20)
-    {
-        bpm::invalidEntry(dict, "nMax", nMax, "1 .. 20");
-    }
-
-    // The sample's box: its first six walls
-    const auto& W = world.walls();
-    if (W.size() < 6)
-    {
-        FatalErrorInFunction
-            << "The state " << statePath << " has no box walls"
-            << exit(FatalError);
-    }
-    mp.lo = {W[0].point.x, W[2].point.y, W[4].point.z};
-    mp.hi = {W[1].point.x, W[3].point.y, W[5].point.z};
+    const bpm::microcrackSettings settings = bpm::readMicrocrackSettings(dict);
+    const label nMax = settings.nMax;
+    dem::MicrocrackParameters mp =
+        bpm::microcrackParameters(settings, dict, world);
+    const label seed = label(mp.seed);
 
     Info<< "Sample: " << label(world.particles().size()) << " particles, "
         << nBonds0 << " bonds" << nl
