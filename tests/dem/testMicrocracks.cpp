@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 using namespace dem;
 using analysis::distributionUniformityIndex;
@@ -115,6 +116,75 @@ TEST_CASE("DUI: faces, corners, outside points; order and duplicates",
     CHECK(d0 == d1);
     CHECK(d0 > 0.0);
     CHECK(d0 < 1.0);
+}
+
+TEST_CASE("planar DUI: limits, the closed form with 4^n, the axis ignored",
+          "[unit][dui]")
+{
+    using analysis::planarUniformityIndex;
+
+    // All points in one finest column [0, 1/64)^2 x [0, 1] (axis z): 0,
+    // whatever their z
+    std::vector<Vec3> column;
+    Random rng(3);
+    for (int k = 0; k < 100; ++k)
+    {
+        column.push_back({rng.uniform(0, 1.0/64), rng.uniform(0, 1.0/64),
+                          rng.uniform(-5, 5)});
+    }
+    CHECK(planarUniformityIndex(column, {0, 0, 0}, 1.0, 2, 6).dui == 0.0);
+
+    // One point per sub-square of level k, at z = 0.5 (k = 4: all 256 of
+    // the finest): 1; and the closed form with g(n) = 4^min(n, k),
+    // f0(n) = 4^-n. Hand value nMax 2, k 1: f = (1, 1, 1/4),
+    // f0 = (1, 1/4, 1/16): A(f, f0) = 3/8 + (3/4 + 3/16)/2,
+    // A(1, f0) = 3/8 + (3/4 + 15/16)/2 -> 27/39 = 9/13
+    auto squares = [](int k, int axis)
+    {
+        const int m = 1 << k;
+        std::vector<Vec3> p;
+        for (int i = 0; i < m; ++i)
+        for (int j = 0; j < m; ++j)
+        {
+            Vec3 q{0.5, 0.5, 0.5};
+            q[(axis + 1) % 3] = (i + 0.5)/m;
+            q[(axis + 2) % 3] = (j + 0.5)/m;
+            p.push_back(q);
+        }
+        return p;
+    };
+    const auto all = planarUniformityIndex(squares(4, 2), {0, 0, 0}, 1.0, 2, 4);
+    CHECK(all.dui == Approx(1.0).margin(1e-15));
+    CHECK(all.g[4] == 256u);
+    CHECK(all.f0[1] == 0.25);
+    CHECK(planarUniformityIndex(squares(1, 2), {0, 0, 0}, 1.0, 2, 2).dui
+          == Approx(9.0/13.0).epsilon(1e-14));
+    for (int axis = 0; axis < 3; ++axis)
+    for (int k = 0; k <= 4; ++k)
+    {
+        double num = 0, den = 0;
+        for (int n = 0; n < 6; ++n)
+        {
+            const double f0a = std::pow(4.0, -n), f0b = std::pow(4.0, -n - 1);
+            const double fa = std::pow(4.0, std::min(n, k))*f0a;
+            const double fb = std::pow(4.0, std::min(n + 1, k))*f0b;
+            num += 0.5*((fa - f0a) + (fb - f0b));
+            den += 0.5*((1 - f0a) + (1 - f0b));
+        }
+        const auto r =
+            planarUniformityIndex(squares(k, axis), {0, 0, 0}, 1.0, axis, 6);
+        INFO("axis " << axis << ", k = " << k);
+        CHECK(r.dui == Approx(num/den).epsilon(1e-13));
+        CHECK(r.nOutside == 0u);
+    }
+
+    // Outside the square in the plane: ignored and counted; a bad axis
+    std::vector<Vec3> p{{0.5, 0.5, 7}, {1.5, 0.5, 0}, {0.5, -0.1, 0}};
+    const auto r = planarUniformityIndex(p, {0, 0, 0}, 1.0, 2, 2);
+    CHECK(r.nPoints == 1u);
+    CHECK(r.nOutside == 2u);
+    CHECK_THROWS_AS(planarUniformityIndex(p, {0, 0, 0}, 1.0, 3, 2),
+                    std::invalid_argument);
 }
 
 TEST_CASE("DUI: mirroring a quarter model restores the full sample",

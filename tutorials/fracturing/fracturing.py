@@ -15,6 +15,9 @@ Run(case):
   crackAngle(points)  orientation of a point set about the bore: the
                principal axis of the centres' second moment in the x-y
                plane, against x (S_H), in [0, 90] deg
+  planarDui(points, name)  the planar DUI (bpmDUI -planar z: 4^n columns
+               through the slab, nMax planarNMax(), 5 for the benchmark's
+               slab), the index for slabs (doc/decisions.md)
   penetration()  the pore pressure's reach into the intact rock: the
                volume mean of p over the cells within one bore radius of
                the bore wall (a < r < 2a), over the bore pressure, at the
@@ -166,6 +169,43 @@ class Run:
         log = subprocess.run(
             ["bpmDUI", "-case", self.case, "-points", csv, "-box",
              "%.17g %.17g %.17g %.17g" % (lo[0], lo[1], lo[2], L),
+             "-diameter", "%.17g" % d, "-nMax", str(n), "-name", name],
+            capture_output=True, text=True)
+        if log.returncode != 0:
+            raise SystemExit("fracturing: bpmDUI failed on %s:\n%s"
+                             % (csv, log.stdout + log.stderr))
+        last = [l for l in log.stdout.splitlines() if l.startswith("DUI = ")]
+        return float(last[-1].split("=")[1])
+
+    def planarNMax(self):
+        """the planar DUI's finest level: the largest n for which the
+        shorter side of the sample's x-y square over 2^n is at least the
+        mean particle diameter (5 for the 50 mm slab of d = 1.52 mm)"""
+        lo, hi, d = self.sampleBox()
+        L = float(min(hi[0] - lo[0], hi[1] - lo[1]))
+        n = 0
+        while L/2**(n + 1) >= d:
+            n += 1
+        return n
+
+    def planarDui(self, points, name, nMax=None):
+        """bpmDUI -planar z of the points: 4^n columns through the slab
+        over the square of the sample's x-y box (its shorter side; the
+        slab is square), nMax planarNMax(); output
+        postProcessing/DUI/<name>.{dat,png}. nan for no point."""
+        if len(points) == 0:
+            return float("nan")
+        lo, hi, d = self.sampleBox()
+        L = float(min(hi[0] - lo[0], hi[1] - lo[1]))
+        csv = os.path.abspath(os.path.join(self.case, name + ".csv"))
+        with open(csv, "w") as f:
+            f.write("x,y,z\n")
+            for q in np.asarray(points):
+                f.write("%.17g,%.17g,%.17g\n" % tuple(q))
+        n = self.planarNMax() if nMax is None else nMax
+        log = subprocess.run(
+            ["bpmDUI", "-case", self.case, "-points", csv, "-planar", "z",
+             "-box", "%.17g %.17g %.17g %.17g" % (lo[0], lo[1], lo[2], L),
              "-diameter", "%.17g" % d, "-nMax", str(n), "-name", name],
             capture_output=True, text=True)
         if log.returncode != 0:

@@ -40,6 +40,12 @@ Usage
         Mean particle diameter for the resolution warning [m]
       - \par -name \<word\>
         Name of the output table (default DUI)
+      - \par -planar \<x|y|z\>
+        The planar DUI of a slab: the square of -box's corner and side in
+        the plane normal to the axis, 4^n sub-squares (columns through the
+        slab along the axis; dem::analysis::planarUniformityIndex), for
+        the fracturing samples whose bore runs through a few particle
+        diameters of rock
 
 \*---------------------------------------------------------------------------*/
 
@@ -144,6 +150,12 @@ int main(int argc, char *argv[])
     argList::addOption("nMax", "N", "finest level (default 6)");
     argList::addOption("diameter", "d", "mean particle diameter [m]");
     argList::addOption("name", "word", "output table name (default DUI)");
+    argList::addOption
+    (
+        "planar", "x|y|z",
+        "planar DUI: 4^n columns along the axis through the square of the"
+        " box's side"
+    );
 
     #include "setRootCase.H"
 
@@ -270,10 +282,29 @@ int main(int argc, char *argv[])
         }
     }
 
+    int planarAxis = -1;
+    if (args.found("planar"))
+    {
+        const word a = args["planar"];
+        planarAxis = a == "x" ? 0 : a == "y" ? 1 : a == "z" ? 2 : -1;
+        if (planarAxis < 0)
+        {
+            FatalErrorInFunction
+                << "Option -planar " << a << ": expected x, y or z"
+                << exit(FatalError);
+        }
+    }
     const dem::analysis::DuiResult r =
-        dem::analysis::distributionUniformityIndex(points, x0, L, int(nMax));
+        planarAxis < 0
+      ? dem::analysis::distributionUniformityIndex(points, x0, L, int(nMax))
+      : dem::analysis::planarUniformityIndex
+        (
+            points, x0, L, planarAxis, int(nMax)
+        );
 
-    Info<< "Cube: corner (" << x0.x << ' ' << x0.y << ' ' << x0.z
+    Info<< (planarAxis < 0 ? "Cube" : "Square (planar, columns along ")
+        << (planarAxis < 0 ? "" : args["planar"] + ")")
+        << ": corner (" << x0.x << ' ' << x0.y << ' ' << x0.z
         << "), side " << L << " m; nMax " << nMax << nl
         << "Points used " << label(r.nPoints) << ", outside the cube "
         << label(r.nOutside) << nl;
@@ -300,7 +331,9 @@ int main(int argc, char *argv[])
         os.precision(12);
         os  << "# DUI = " << r.dui << nl
             << "# cube corner " << x0.x << ' ' << x0.y << ' ' << x0.z
-            << " side " << L << "; points " << label(r.nPoints) << nl
+            << " side " << L << "; points " << label(r.nPoints)
+            << (planarAxis < 0 ? "" : "; planar, columns along ")
+            << (planarAxis < 0 ? "" : args["planar"].c_str()) << nl
             << "# n\tg\tf\tf0\tf1" << nl;
         for (label n = 0; n <= nMax; ++n)
         {

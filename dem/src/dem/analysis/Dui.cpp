@@ -10,9 +10,15 @@ namespace dem
 namespace analysis
 {
 
-DuiResult distributionUniformityIndex
+namespace
+{
+
+//- The DUI over the axes with use[d] (3: sub-cubes, 8^n; 2: sub-squares,
+//  4^n, the other axis not looked at)
+DuiResult uniformityIndex
 (
-    const std::vector<Vec3>& points, const Vec3& x0, double L, int nMax
+    const std::vector<Vec3>& points, const Vec3& x0, double L, int nMax,
+    const bool use[3]
 )
 {
     if (nMax < 0 || nMax > 20)
@@ -33,6 +39,11 @@ DuiResult distributionUniformityIndex
         bool inside = true;
         for (int d = 0; d < 3; ++d)
         {
+            if (!use[d])
+            {
+                c[d] = 0;
+                continue;
+            }
             const double u = (p[d] - x0[d])/L;
             if (!(u >= 0.0 && u <= 1.0))
             {
@@ -71,7 +82,8 @@ DuiResult distributionUniformityIndex
         }
         std::sort(level.begin(), level.end());
         r.g[n] = std::size_t(std::unique(level.begin(), level.end()) - level.begin());
-        const double cubes = std::pow(8.0, n);
+        const double cubes =
+            std::pow(double(1 << (int(use[0]) + int(use[1]) + int(use[2]))), n);
         r.f[n] = double(r.g[n])/cubes;
         r.f0[n] = 1.0/cubes;
     }
@@ -88,6 +100,34 @@ DuiResult distributionUniformityIndex
     }
     r.dui = num/den;
     return r;
+}
+
+} // namespace
+
+
+DuiResult distributionUniformityIndex
+(
+    const std::vector<Vec3>& points, const Vec3& x0, double L, int nMax
+)
+{
+    const bool use[3] = {true, true, true};
+    return uniformityIndex(points, x0, L, nMax, use);
+}
+
+
+DuiResult planarUniformityIndex
+(
+    const std::vector<Vec3>& points, const Vec3& x0, double L, int axis,
+    int nMax
+)
+{
+    if (axis < 0 || axis > 2)
+    {
+        throw std::invalid_argument("DUI: the planar axis must be 0, 1 or 2");
+    }
+    bool use[3] = {true, true, true};
+    use[axis] = false;
+    return uniformityIndex(points, x0, L, nMax, use);
 }
 
 

@@ -30,7 +30,7 @@ namespace analysis
 struct DuiResult
 {
     std::vector<double> f;         //!< f(n), n = 0..nMax
-    std::vector<double> f0;        //!< 8^-n
+    std::vector<double> f0;        //!< 8^-n (planar: 4^-n)
     std::vector<std::size_t> g;    //!< occupied sub-cubes
     double dui = 0.0;
     std::size_t nPoints = 0;       //!< points used
@@ -41,6 +41,18 @@ struct DuiResult
 DuiResult distributionUniformityIndex
 (
     const std::vector<Vec3>& points, const Vec3& x0, double L, int nMax = 6
+);
+
+//- The planar DUI, for slabs (the fracturing samples: a bore along z
+//  through a few particle diameters of rock): the square of corner x0 and
+//  side L in the plane normal to axis (0 x, 1 y, 2 z) divided into 4^n
+//  sub-squares, i.e. columns through the sample along axis; f0(n) = 4^-n,
+//  otherwise as above (the points' coordinate along axis is not looked
+//  at). All points in one finest column give 0, every one occupied 1.
+DuiResult planarUniformityIndex
+(
+    const std::vector<Vec3>& points, const Vec3& x0, double L, int axis = 2,
+    int nMax = 6
 );
 
 //- The smallest cube (corner, side) holding all points (side: the largest
