@@ -11,6 +11,7 @@ License
 
 #include "dem/World.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -24,7 +25,6 @@ Foam::bpm::microcrackSettings Foam::bpm::readMicrocrackSettings
     auto positive = [](const scalar v) { return v > 0; };
 
     microcrackSettings s;
-    s.dictName = dict.name();
     if (dict.found("targetBonds") == dict.found("targetFraction"))
     {
         FatalIOErrorInFunction(dict)
@@ -113,12 +113,48 @@ dem::MicrocrackParameters Foam::bpm::microcrackParameters
     {
         FatalErrorInFunction
             << "The sample has no box walls (genesis's six): no box for the"
-            << " microcracks of " << settings.dictName
+            << " microcracks of " << dict.name()
             << exit(FatalError);
     }
     mp.lo = {W[0].point.x, W[2].point.y, W[4].point.z};
     mp.hi = {W[1].point.x, W[3].point.y, W[5].point.z};
     return mp;
+}
+
+
+Foam::bpm::microcrackPlacement Foam::bpm::placeMicrocracks
+(
+    const microcrackSettings& settings,
+    const dictionary& dict,
+    dem::World& sample
+)
+{
+    microcrackPlacement m;
+    m.params = microcrackParameters(settings, dict, sample);
+    try
+    {
+        sample.initialise();
+        m.report = dem::placeMicrocracks(sample, m.params);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction << e.what() << exit(FatalError);
+    }
+    if (!m.report.targetMet)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Only " << label(m.report.deleted) << " of "
+            << label(m.params.targetBonds) << " bonds deleted after "
+            << label(m.report.drawn) << " ellipsoids; nothing written (raise"
+            << " aMax or lower the target)" << exit(FatalIOError);
+    }
+    const dem::Vec3 span = m.params.hi - m.params.lo;
+    m.dui = dem::analysis::distributionUniformityIndex
+    (
+        m.report.deletedCentres, m.params.lo,
+        std::max(span.x, std::max(span.y, span.z)), int(settings.nMax)
+    );
+    return m;
 }
 
 

@@ -46,6 +46,7 @@ SourceFiles
 #include "dictionary.H"
 
 #include "dem/Microcracks.hpp"
+#include "dem/analysis/Dui.hpp"
 
 namespace dem
 {
@@ -72,9 +73,16 @@ struct microcrackSettings
 
     //- DUI levels of the report
     label nMax = 6;
+};
 
-    //- The dictionary they came from (for the sample-dependent errors)
-    fileName dictName;
+
+//- What placing them did
+struct microcrackPlacement
+{
+    dem::MicrocrackParameters params;   //!< with the count and the box
+    dem::MicrocrackReport report;
+    dem::analysis::DuiResult dui;       //!< of the deleted bonds, over the
+                                        //  cube of the box's largest side
 };
 
 
@@ -90,6 +98,16 @@ dem::MicrocrackParameters microcrackParameters
     const microcrackSettings& settings,
     const dictionary& dict,
     const dem::World& sample
+);
+
+//- Place them in the sample as bpmMicrocracks does (initialise, then
+//  dem::placeMicrocracks) and take their DUI; FatalIOError on dict when
+//  the target cannot be met, before the caller writes anything
+microcrackPlacement placeMicrocracks
+(
+    const microcrackSettings& settings,
+    const dictionary& dict,
+    dem::World& sample
 );
 
 //- The count and the parameters for the log

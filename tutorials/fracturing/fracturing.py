@@ -160,17 +160,22 @@ class Run:
         side = hi - lo
         L = float(side.min())
         cube = lo + (np.asarray(points) - lo)*(L/side)
-        csv = os.path.abspath(os.path.join(self.case, name + "Cube.csv"))
+        return self._bpmDUI(cube, name + "Cube", name, lo, L, d,
+                            self.nMax() if nMax is None else nMax)
+
+    def _bpmDUI(self, points, csvName, name, lo, L, d, n, extra=()):
+        """bpmDUI on the points (written to <case>/<csvName>.csv) over the
+        box of corner lo and side L, the DUI of its last line"""
+        csv = os.path.abspath(os.path.join(self.case, csvName + ".csv"))
         with open(csv, "w") as f:
             f.write("x,y,z\n")
-            for q in cube:
+            for q in np.asarray(points):
                 f.write("%.17g,%.17g,%.17g\n" % tuple(q))
-        n = self.nMax() if nMax is None else nMax
         log = subprocess.run(
             ["bpmDUI", "-case", self.case, "-points", csv, "-box",
              "%.17g %.17g %.17g %.17g" % (lo[0], lo[1], lo[2], L),
-             "-diameter", "%.17g" % d, "-nMax", str(n), "-name", name],
-            capture_output=True, text=True)
+             "-diameter", "%.17g" % d, "-nMax", str(n), "-name", name]
+            + list(extra), capture_output=True, text=True)
         if log.returncode != 0:
             raise SystemExit("fracturing: bpmDUI failed on %s:\n%s"
                              % (csv, log.stdout + log.stderr))
@@ -181,12 +186,16 @@ class Run:
         """the planar DUI's finest level: the largest n for which the
         shorter side of the sample's x-y square over 2^n is at least the
         mean particle diameter (5 for the 50 mm slab of d = 1.52 mm)"""
-        lo, hi, d = self.sampleBox()
-        L = float(min(hi[0] - lo[0], hi[1] - lo[1]))
+        _, _, d = self.sampleBox()
+        L = self._planarSide()
         n = 0
         while L/2**(n + 1) >= d:
             n += 1
         return n
+
+    def _planarSide(self):
+        lo, hi, _ = self.sampleBox()
+        return float(min(hi[0] - lo[0], hi[1] - lo[1]))
 
     def planarDui(self, points, name, nMax=None):
         """bpmDUI -planar z of the points: 4^n columns through the slab
@@ -195,24 +204,10 @@ class Run:
         postProcessing/DUI/<name>.{dat,png}. nan for no point."""
         if len(points) == 0:
             return float("nan")
-        lo, hi, d = self.sampleBox()
-        L = float(min(hi[0] - lo[0], hi[1] - lo[1]))
-        csv = os.path.abspath(os.path.join(self.case, name + ".csv"))
-        with open(csv, "w") as f:
-            f.write("x,y,z\n")
-            for q in np.asarray(points):
-                f.write("%.17g,%.17g,%.17g\n" % tuple(q))
-        n = self.planarNMax() if nMax is None else nMax
-        log = subprocess.run(
-            ["bpmDUI", "-case", self.case, "-points", csv, "-planar", "z",
-             "-box", "%.17g %.17g %.17g %.17g" % (lo[0], lo[1], lo[2], L),
-             "-diameter", "%.17g" % d, "-nMax", str(n), "-name", name],
-            capture_output=True, text=True)
-        if log.returncode != 0:
-            raise SystemExit("fracturing: bpmDUI failed on %s:\n%s"
-                             % (csv, log.stdout + log.stderr))
-        last = [l for l in log.stdout.splitlines() if l.startswith("DUI = ")]
-        return float(last[-1].split("=")[1])
+        lo, _, d = self.sampleBox()
+        return self._bpmDUI(points, name, name, lo, self._planarSide(), d,
+                            self.planarNMax() if nMax is None else nMax,
+                            ("-planar", "z"))
 
     def log(self):
         return open(os.path.join(self.case, "log.bpmFoam")).read()

@@ -80,9 +80,7 @@ Usage
 
 #include "dem/Genesis.hpp"
 #include "dem/LabTest.hpp"
-#include "dem/Microcracks.hpp"
 #include "dem/World.hpp"
-#include "dem/analysis/Dui.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -504,34 +502,19 @@ int main(int argc, char *argv[])
             rec.nBonds = label(report.nBonds);
 
             // The natural microcracks, as bpmMicrocracks places them in
-            // the written sample (initialised, then the ellipsoids)
+            // the written sample
             if (calib.microcracksActive)
             {
-                const dictionary& md = calib.subDict("microcracks");
-                const dem::MicrocrackParameters mp =
-                    bpm::microcrackParameters(calib.microcracks, md, sample);
-                sample.initialise();
-                const dem::MicrocrackReport mr =
-                    dem::placeMicrocracks(sample, mp);
-                if (!mr.targetMet)
-                {
-                    FatalIOErrorInFunction(md)
-                        << "Iteration " << iter << ": only "
-                        << label(mr.deleted) << " of " << label(mp.targetBonds)
-                        << " bonds deleted after " << label(mr.drawn)
-                        << " ellipsoids (raise aMax or lower the target)"
-                        << nl << exit(FatalIOError);
-                }
-                const dem::Vec3 span = mp.hi - mp.lo;
-                const double L = std::max(span.x, std::max(span.y, span.z));
-                rec.microcracks = label(mr.deleted);
-                rec.microcrackDUI = dem::analysis::distributionUniformityIndex
+                const bpm::microcrackPlacement m = bpm::placeMicrocracks
                 (
-                    mr.deletedCentres, mp.lo, L, int(calib.microcracks.nMax)
-                ).dui;
-                Info<< "    microcracks: " << bpm::microcrackSummary(mp).c_str()
-                    << ": " << rec.microcracks << " of " << rec.nBonds
-                    << " bonds deleted by " << label(mr.counted)
+                    calib.microcracks, calib.subDict("microcracks"), sample
+                );
+                rec.microcracks = label(m.report.deleted);
+                rec.microcrackDUI = m.dui.dui;
+                Info<< "    microcracks: "
+                    << bpm::microcrackSummary(m.params).c_str() << ": "
+                    << rec.microcracks << " of " << rec.nBonds
+                    << " bonds deleted by " << label(m.report.counted)
                     << " ellipsoids, DUI " << rec.microcrackDUI << " (nMax "
                     << calib.microcracks.nMax << ")" << nl;
             }

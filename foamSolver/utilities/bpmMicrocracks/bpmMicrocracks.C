@@ -118,44 +118,19 @@ int main(int argc, char *argv[])
 
     const bpm::microcrackSettings settings = bpm::readMicrocrackSettings(dict);
     const label nMax = settings.nMax;
-    dem::MicrocrackParameters mp =
-        bpm::microcrackParameters(settings, dict, world);
-    const label seed = label(mp.seed);
 
     Info<< "Sample: " << label(world.particles().size()) << " particles, "
-        << nBonds0 << " bonds" << nl
-        << "Microcracks: target " << label(mp.targetBonds) << " bonds, aMax "
-        << mp.aMax << " m, aspect " << mp.aspect << ", clustering "
-        << mp.clustering << " (spread " << mp.clusterSpread << " m), seed "
-        << seed << nl << endl;
+        << nBonds0 << " bonds" << nl << endl;
 
     // ---- placement ---------------------------------------------------------
 
-    dem::MicrocrackReport rep;
-    try
-    {
-        world.initialise();
-        rep = dem::placeMicrocracks(world, mp);
-    }
-    catch (const std::exception& e)
-    {
-        FatalErrorInFunction << e.what() << exit(FatalError);
-    }
-    if (!rep.targetMet)
-    {
-        FatalErrorInFunction
-            << "Only " << label(rep.deleted) << " of " << label(mp.targetBonds)
-            << " bonds deleted after " << label(rep.drawn) << " ellipsoids;"
-            << " nothing written (raise aMax or lower the target)"
-            << exit(FatalError);
-    }
-
-    const dem::Vec3 span = mp.hi - mp.lo;
-    const double L = std::max(span.x, std::max(span.y, span.z));
-    const auto dui = dem::analysis::distributionUniformityIndex
-    (
-        rep.deletedCentres, mp.lo, L, int(nMax)
-    );
+    const bpm::microcrackPlacement placed =
+        bpm::placeMicrocracks(settings, dict, world);
+    const dem::MicrocrackParameters& mp = placed.params;
+    const dem::MicrocrackReport& rep = placed.report;
+    const dem::analysis::DuiResult& dui = placed.dui;
+    Info<< "Microcracks: " << bpm::microcrackSummary(mp).c_str() << nl
+        << endl;
 
     // ---- output ------------------------------------------------------------
 
