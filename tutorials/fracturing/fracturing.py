@@ -25,8 +25,13 @@ Run(case):
                cracks conduct)
 readField(path)  the internalField of an OpenFOAM field file (ascii or
                binary) as a numpy array
-readTable(path)  a summary's table (a '# name ...' or '# line ...' header
-               line, tab-separated rows) as a list of {column: text}
+readTable(path)  a summary's table (tab-separated rows after a comment
+               line naming the columns) as a list of {column: text}
+line(x, y)     intercept, slope, r of the least-squares line
+microcrackSample(dir)  a microcracked sample of microcrackDUI/stressRatio
+               (samples/<s>: its calibration and its slab): the
+               calibration's E, nu, UCS, T, the slab's deleted bonds and
+               their planar and cube DUIs
 Check          the studies' pass/fail checks: expect(cond, what), the
                per-run checks of a study's row (runChecks), finish()
 """
@@ -285,18 +290,72 @@ class Run:
 
 
 def readTable(path):
-    """rows of a summary's table: the last '# <word> ...' comment line
-    names the columns"""
-    rows, cols = [], None
-    for line in open(path):
-        if line.startswith("#"):
-            words = line[1:].split()
-            if words and words[0] in ("name", "fluid", "line"):
-                cols = words
+    """rows of a summary's table: the comment line just before the first
+    row ('# name ...', '# fluid ...') names the columns"""
+    rows, cols, last = [], None, None
+    for text in open(path):
+        if text.startswith("#"):
+            last = text[1:].split()
             continue
-        if line.strip():
-            rows.append(dict(zip(cols, line.split())))
+        if text.strip():
+            if cols is None:
+                cols = last
+            rows.append(dict(zip(cols, text.split())))
     return rows
+
+
+def line(x, y):
+    """intercept, slope, r of the least-squares line through the finite
+    points (nan below 2 points; r the slope's sign for 2)"""
+    x, y = np.asarray(x, float), np.asarray(y, float)
+    ok = np.isfinite(x) & np.isfinite(y)
+    x, y = x[ok], y[ok]
+    if len(x) < 2 or np.ptp(x) == 0:
+        return np.nan, np.nan, np.nan
+    b, a = np.polyfit(x, y, 1)
+    r = np.corrcoef(x, y)[0, 1] if len(x) > 2 else np.sign(b)
+    return a, b, r
+
+
+def _rows(path):
+    for text in open(path):
+        if text.strip() and not text.lstrip().startswith("#"):
+            yield text.split()
+
+
+def microcrackSample(sampleDir):
+    """{iterations, converged (1: every target within its tolerance),
+    matched (1: E, nu and UCS within theirs), Tmatched (T within its), E
+    [GPa], nu, UCS, T [MPa], UCSoverT} of the sample's calibration
+    (<dir>/calibration: bpmCalibrate's results.dat) and {bonds, deleted,
+    microcrackDUIxy (planar, nMaxXY levels), microcrackDUI (cube, nMax)}
+    of its slab (<dir>/base: bpmMicrocracks' report and deleted bonds);
+    None before the slab is made"""
+    base = os.path.join(sampleDir, "base")
+    out = os.path.join(base, "postProcessing/microcracks")
+    if not os.path.isfile(os.path.join(out, "report.dat")):
+        return None
+    path = os.path.join(sampleDir,
+                        "calibration/postProcessing/calibration/results.dat")
+    m = re.search(r"# iterations (\d+); converged (\d)", open(path).read())
+    got = {w[0]: float(w[2]) for w in _rows(path)}
+    within = {w[0]: abs(float(w[3])) <= float(w[4]) for w in _rows(path)}
+    rep = {w[0]: float(w[1]) for w in _rows(os.path.join(out, "report.dat"))}
+    pts = np.loadtxt(os.path.join(out, "deletedBonds.csv"), delimiter=",",
+                     skiprows=1, ndmin=2)
+    run = Run(base)
+    return dict(
+        iterations=int(m.group(1)), converged=int(m.group(2)),
+        matched=int(within["youngModulus"] and within["poissonRatio"]
+                    and within["UCS"]),
+        Tmatched=int(within["tensileStrength"]),
+        E=got["youngModulus"]/1e9, nu=got["poissonRatio"],
+        UCS=got["UCS"]/1e6, T=got["tensileStrength"]/1e6,
+        UCSoverT=got["UCS"]/got["tensileStrength"],
+        bonds=rep["bondsBefore"], deleted=rep["bondsDeleted"],
+        microcrackDUIxy=run.planarDui(pts, "microcracksXY"),
+        nMaxXY=run.planarNMax(), microcrackDUI=run.dui(pts, "microcracks"),
+        nMax=run.nMax())
 
 
 class Check:
