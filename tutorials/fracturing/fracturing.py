@@ -18,6 +18,9 @@ Run(case):
   planarDui(points, name)  the planar DUI (bpmDUI -planar z: 4^n columns
                through the slab, nMax planarNMax(), 5 for the benchmark's
                slab), the index for slabs (doc/decisions.md)
+  inducedRow(steps)  the columns of a study's table: p_b, Eq 14, the
+               induced cracks N steps after breakdown (count, planar and
+               cube DUI, angle) and Check.runChecks' columns
   penetration()  the pore pressure's reach into the intact rock: the
                volume mean of p over the cells within one bore radius of
                the bore wall (a < r < 2a), over the bore pressure, at the
@@ -263,6 +266,26 @@ class Run:
         if not np.isfinite(tb):
             return self.induced(-math.inf)
         return self.induced(tb + (steps + 0.5)*self.demTimeStep())
+
+    def inducedRow(self, steps):
+        """the columns a study's table takes from a run, N = steps DEM
+        steps after breakdown (Check.runChecks' and the induced cracks'):
+        pb, eq14 [MPa], induced, inducedDUIxy (planar), inducedDUI
+        (cube), angle [deg], tb, tbLog [ms], steps, stepsAfter,
+        stepsPerFluidStep, wallErr"""
+        bd = self.breakdown()
+        ind = self.inducedAfter(steps)
+        tb = bd["breakdownTime"]
+        return dict(
+            pb=bd["breakdownPressure"]/1e6, eq14=bd["eq14"]/1e6,
+            induced=len(ind["time"]),
+            inducedDUIxy=self.planarDui(ind["centre"], "inducedXY"),
+            inducedDUI=self.dui(ind["centre"], "induced"),
+            angle=self.crackAngle(ind["centre"]),
+            tb=1e3*tb, tbLog=1e3*self.loggedBreakdown(), steps=steps,
+            stepsAfter=(self.endTime() - tb)/self.demTimeStep(),
+            stepsPerFluidStep=self.stepsPerFluidStep(),
+            wallErr=self.wallError())
 
     def penetration(self):
         ind = self.induced()
