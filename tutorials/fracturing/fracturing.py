@@ -20,7 +20,9 @@ Run(case):
                slab), the index for slabs (doc/decisions.md)
   inducedRow(steps)  the columns of a study's table: p_b, Eq 14, the
                induced cracks N steps after breakdown (count, planar and
-               cube DUI, angle) and Check.runChecks' columns
+               cube DUI, angle, median distance from the bore), the
+               count, planar DUI and distance at N/4, and
+               Check.runChecks' columns
   penetration()  the pore pressure's reach into the intact rock: the
                volume mean of p over the cells within one bore radius of
                the bore wall (a < r < 2a), over the bore pressure, at the
@@ -267,14 +269,30 @@ class Run:
             return self.induced(-math.inf)
         return self.induced(tb + (steps + 0.5)*self.demTimeStep())
 
-    def inducedRow(self, steps):
+    def distanceFromBore(self, points):
+        """the median distance [mm] of the points from the bore's axis
+        (nan for none)"""
+        if len(points) == 0:
+            return float("nan")
+        cx, cy, _ = self.bore()
+        p = np.asarray(points)
+        return 1e3*float(np.median(np.hypot(p[:, 0] - cx, p[:, 1] - cy)))
+
+    def inducedRow(self, steps, earlySteps=None):
         """the columns a study's table takes from a run, N = steps DEM
         steps after breakdown (Check.runChecks' and the induced cracks'):
         pb, eq14 [MPa], induced, inducedDUIxy (planar), inducedDUI
-        (cube), angle [deg], tb, tbLog [ms], steps, stepsAfter,
-        stepsPerFluidStep, wallErr"""
+        (cube), angle [deg], rMedian [mm] (their median distance from the
+        bore's axis), tb, tbLog [ms], steps, stepsAfter,
+        stepsPerFluidStep, wallErr; and the same count, planar DUI and
+        distance at earlySteps (default steps/4: before the cracks reach
+        the slab's sides): earlySteps, inducedEarly, inducedDUIxyEarly,
+        rMedianEarly"""
         bd = self.breakdown()
         ind = self.inducedAfter(steps)
+        if earlySteps is None:
+            earlySteps = steps//4
+        early = self.inducedAfter(earlySteps)
         tb = bd["breakdownTime"]
         return dict(
             pb=bd["breakdownPressure"]/1e6, eq14=bd["eq14"]/1e6,
@@ -282,6 +300,11 @@ class Run:
             inducedDUIxy=self.planarDui(ind["centre"], "inducedXY"),
             inducedDUI=self.dui(ind["centre"], "induced"),
             angle=self.crackAngle(ind["centre"]),
+            rMedian=self.distanceFromBore(ind["centre"]),
+            earlySteps=earlySteps, inducedEarly=len(early["time"]),
+            inducedDUIxyEarly=self.planarDui(early["centre"],
+                                             "inducedXYEarly"),
+            rMedianEarly=self.distanceFromBore(early["centre"]),
             tb=1e3*tb, tbLog=1e3*self.loggedBreakdown(), steps=steps,
             stepsAfter=(self.endTime() - tb)/self.demTimeStep(),
             stepsPerFluidStep=self.stepsPerFluidStep(),
