@@ -29,6 +29,8 @@ Description
 #include "dictionary.H"
 #include "Enum.H"
 #include "writeFile.H"
+#include "Time.H"
+#include "OSspecific.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -125,6 +127,43 @@ inline wordList subDictNames(const dictionary& dict)
     }
     return wordList(std::move(names));
 }
+
+//- Before a table writer's construction: the table
+//  postProcessing/<prefix>/<start time>/<name>.dat that an earlier run from
+//  the same start time left (a second restart from the same write, after
+//  a kill, say; or a run repeated without cleaning) is superseded by this
+//  run's. It is moved to <name>.dat.superseded, with a message: otherwise
+//  writeFile would write this run's rows to <name>_<time>.dat beside it,
+//  where the restart's readers (injectionTable::readEarlierRows) do not
+//  look. Master only; returns prefix, for the writeFile constructor.
+inline fileName supersedeTable
+(
+    const Time& runTime,
+    const fileName& prefix,
+    const word& name,
+    const bool active = true
+)
+{
+    if (active && Pstream::master())
+    {
+        const fileName table
+        (
+            runTime.globalPath()/"postProcessing"/prefix
+           /Time::timeName(runTime.timeToUserTime(runTime.startTime().value()))
+           /(name + ".dat")
+        );
+        if (isFile(table))
+        {
+            const fileName old(table + ".superseded");
+            rm(old);
+            mv(table, old);
+            Info<< "Table " << table << " of an earlier run from this start"
+                << " time superseded (moved to " << old.name() << ")" << endl;
+        }
+    }
+    return prefix;
+}
+
 
 } // End namespace bpmCompat
 } // End namespace Foam

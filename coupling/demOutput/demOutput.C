@@ -163,6 +163,11 @@ void Foam::bpm::demOutput::writeParticles(const dem::World& world)
 
     const labelList& cell = located_.cell();
 
+    // Each write's clouds count their particles from 0 (OpenFOAM's counter
+    // is a static of the run): the cloudProperties' particleCount of a
+    // write is then the same after a restart as without one
+    passiveParticle::particleCount_ = 0;
+
     Cloud<passiveParticle> cloud
     (
         mesh_,
@@ -213,6 +218,8 @@ void Foam::bpm::demOutput::writeParticles(const dem::World& world)
 void Foam::bpm::demOutput::writeBreaks(const dem::World& world) const
 {
     const auto& events = world.breaks();
+
+    passiveParticle::particleCount_ = 0;
 
     Cloud<passiveParticle> cloud
     (
@@ -275,7 +282,13 @@ Foam::bpm::demOutput::demOutput
     const dem::World& world
 )
 :
-    bpmCompat::writeFile(mesh.time(), "dem", "breaks", tableOptions()),
+    bpmCompat::writeFile
+    (
+        mesh.time(),
+        bpmCompat::supersedeTable(mesh.time(), "dem", "breaks"),
+        "breaks",
+        tableOptions()
+    ),
     mesh_(mesh),
     particleCloudName_("dem"),
     breaksCloudName_("brokenBonds"),

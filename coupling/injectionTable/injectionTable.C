@@ -329,7 +329,10 @@ Foam::bpm::injectionTable::injectionTable
     bpmCompat::writeFile
     (
         mesh.time(),
-        "injection",
+        bpmCompat::supersedeTable
+        (
+            mesh.time(), "injection", "breaks", patchi >= 0
+        ),
         "breaks",
         tableOptions(patchi >= 0)
     ),
@@ -565,8 +568,16 @@ void Foam::bpm::injectionTable::write
 
     OFstream& os = file();
 
+    // The pressure to 17 digits: a restart reads the rows back into the
+    // breakdown pick (readEarlierRows), which must see what this run saw
     writeCurrentTime(os);
-    os  << tab << boreholePressure << tab << nBonds << tab << nBroken
+    const int precision = os.precision
+    (
+        std::numeric_limits<scalar>::max_digits10
+    );
+    os  << tab << boreholePressure;
+    os.precision(precision);
+    os  << tab << nBonds << tab << nBroken
         << tab << nTension << tab << nShear << tab << pInitiation << endl;
 }
 

@@ -93,7 +93,13 @@ Foam::bpm::wallsTable::wallsTable
     const wordList& wallNames
 )
 :
-    bpmCompat::writeFile(runTime, "dem", "walls", tableOptions()),
+    bpmCompat::writeFile
+    (
+        runTime,
+        bpmCompat::supersedeTable(runTime, "dem", "walls"),
+        "walls",
+        tableOptions()
+    ),
     wallNames_(wallNames)
 {
     writeFileHeader();

@@ -41,7 +41,16 @@ Description
     Restart (SPEC 7): a start time other than 0 (startFrom latestTime or
     startTime) reads the DEM state from <startTime>/uniform/dem.h5 instead
     of packing a sample (FatalError if it is missing) and continues the
-    loading programme at the stage it had reached.
+    loading programme at the stage it had reached. It continues bit for
+    bit as the uninterrupted run would have: the time value comes back
+    from uniform/time (setRestartTime.H), every ascii number of the fields
+    is written to 17 digits, the void fraction keeps its old time from
+    the first exchange, the flow-rate bore's state is written whole, and
+    the first exchange's fluid forces are checked against the state's
+    (restartForceCheck.H, a log line). With startFrom latestTime a time
+    directory that a kill cut short (no uniform/demControl, the last file
+    of each write) is moved aside to <time>.incomplete and the run starts
+    from the last complete write (skipIncompleteTimes.H).
 
 Usage
     \b bpmFoam [OPTION]
@@ -72,6 +81,8 @@ Usage
 #include "pimpleControl.H"
 #include "bpmReconstruct.H"
 #include "uniformDimensionedFields.H"
+#include "IFstream.H"
+#include "OFstream.H"
 
 #include "demProperties.H"
 #include "demConversions.H"
@@ -95,10 +106,52 @@ Usage
 #include "dem/io/StateFile.hpp"
 #include "dem/analysis/Escape.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <limits>
+#include <thread>
 #include <optional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace
+{
+
+//- Write the time's fields (runTime.write(), or writeAndEnd) with every
+//  ascii number to 17 digits whatever writePrecision says: a uniform value
+//  ("value uniform 4999999.999999999") is ascii even in binary format, and
+//  a restart must read back what the run held (SPEC 7). Tables and logs
+//  keep writePrecision.
+bool writeExact(Foam::Time& runTime, const bool andEnd = false)
+{
+    const unsigned int precision = Foam::IOstream::defaultPrecision();
+    const unsigned int exact = std::numeric_limits<double>::max_digits10;
+    Foam::IOstream::defaultPrecision(std::max(precision, exact));
+    const bool written = andEnd ? runTime.writeAndEnd() : runTime.write();
+    Foam::IOstream::defaultPrecision(precision);
+    return written;
+}
+
+
+//- The kill test's hook (tests/cases/kill): with the environment variable
+//  BPMFOAM_TEST_WRITE_PAUSE set to a number of seconds, each write stops
+//  that long after the part named (the fields; dem.h5), saying so in the
+//  log, so that a kill can be aimed inside a write. Unset: nothing.
+void writePause(const char* after)
+{
+    static const char* env = std::getenv("BPMFOAM_TEST_WRITE_PAUSE");
+    const double seconds = env ? std::atof(env) : 0;
+    if (seconds > 0)
+    {
+        Foam::Info<< "bpmFoam: write paused for " << seconds << " s after "
+            << after << " (BPMFOAM_TEST_WRITE_PAUSE)" << Foam::endl;
+        std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    }
+}
+
+} // End anonymous namespace
+
 
 int main(int argc, char *argv[])
 {
@@ -111,7 +164,9 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+    #include "skipIncompleteTimes.H"
     #include "createTime.H"
+    #include "setRestartTime.H"
     #include "createMesh.H"
     #include "createFields.H"
 
@@ -136,7 +191,7 @@ int main(int argc, char *argv[])
             #include "demEvolve.H"
             #include "demEscape.H"
 
-            runTime.write();
+            writeExact(runTime);
 
             #include "demWrite.H"
 
@@ -149,7 +204,29 @@ int main(int argc, char *argv[])
 
         #include "createFluidFields.H"
         #include "createCoupling.H"
+
+        // At a restart the state holds the fluid forces of the writing
+        // run's last exchange: the first exchange here must give them again
+        const std::vector<dem::Vec3> stateFluidForce
+        (
+            demRestart ? demWorld.particles().fluidForce
+          : std::vector<dem::Vec3>()
+        );
+
         #include "couple.H"
+
+        if (demRestart)
+        {
+            #include "restartForceCheck.H"
+        }
+
+        // The void fraction's old time from this first exchange on, so
+        // that the first step's ddt(n) is (n - n_start)/dt, at time 0 and
+        // at a restart alike (without it the old-time field would be made
+        // in the first UEqn, after that step's exchange had set n, and
+        // the first step after a restart would see ddt(n) = 0 where the
+        // uninterrupted run saw the motion of the last sub-cycle)
+        n.oldTime();
 
         couplingParticles.report(Info);
 
@@ -213,11 +290,11 @@ int main(int argc, char *argv[])
                     Info<< "bpmFoam: " << injection.endReason().c_str()
                         << ": writing and ending at t = "
                         << runTime.timeName() << nl << endl;
-                    runTime.writeAndEnd();
+                    writeExact(runTime, true);
                 }
             }
 
-            runTime.write();
+            writeExact(runTime);
 
             #include "demWrite.H"
 

@@ -3,7 +3,8 @@
 // At each write time: a row of the walls table, the particle and broken-
 // bond clouds (lagrangian/dem, lagrangian/brokenBonds), and the DEM state
 // for a restart (SPEC 7): <time>/uniform/dem.h5 (libdem's whole state,
-// written atomically) and <time>/uniform/demControl (the stage entered last)
+// written atomically) and <time>/uniform/demControl (the stage entered
+// last; written last, atomically: the mark of a complete write)
 demOutput.collectBreaks(demWorld);
 
 if (runTime.writeTime())
@@ -25,7 +26,11 @@ if (runTime.writeTime())
     const fileName uniformDir(runTime.timePath()/"uniform");
     mkDir(uniformDir);
 
+    writePause("the fields");
+
     dem::io::writeState(demWorld, uniformDir/"dem.h5");
+
+    writePause("dem.h5");
 
     IOdictionary demControl
     (
@@ -43,5 +48,17 @@ if (runTime.writeTime())
     demControl.add("stage", demProperties.stages().current());
     demControl.add("demTime", demWorld.time());
     demControl.add("demSteps", label(demWorld.stepCount()));
-    demControl.regIOobject::write();
+
+    // Last and atomically (written beside, then renamed): its presence
+    // marks the write complete (skipIncompleteTimes.H)
+    {
+        const fileName file(uniformDir/"demControl");
+        {
+            OFstream os(file + ".tmp");
+            demControl.writeHeader(os);
+            demControl.writeData(os);
+            IOobject::writeEndDivider(os);
+        }
+        mv(file + ".tmp", file);
+    }
 }

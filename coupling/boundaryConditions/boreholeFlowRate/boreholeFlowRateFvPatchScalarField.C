@@ -7,6 +7,8 @@
 #include "surfaceFields.H"
 #include "volFields.H"
 
+#include <limits>
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 Foam::scalar Foam::bpm::boreholeFlowRateFvPatchScalarField::readPositive
@@ -73,7 +75,23 @@ boreholeFlowRateFvPatchScalarField
     state_.pOld = state_.pBore;
     state_.slope = dict.getOrDefault<scalar>("conductance", 0);
     state_.timeIndex = db().time().timeIndex();
-    fvPatchScalarField::operator=(state_.pBore);
+
+    if (dict.readIfPresent("solvedPressure", state_.pSolved))
+    {
+        // A restart where the writing run stood (write() gives all of it
+        // to 17 digits): the latest solve, the reference of the next
+        // step's Newton update; the balance's pressure, that step's p_b^o;
+        // the imposed value as it was
+        state_.FSolved = dict.get<scalar>("solvedOutflow");
+        state_.everSolved = true;
+        state_.pStored = state_.pBore;
+        state_.pBore = dict.get<scalar>("boreholePressure");
+        fvPatchScalarField::operator=(value);
+    }
+    else
+    {
+        fvPatchScalarField::operator=(state_.pBore);
+    }
 }
 
 
@@ -155,7 +173,7 @@ Foam::bpm::boreholeFlowRateFvPatchScalarField::storedPressure() const
     // value read
     if (state_.nSolved == 0)
     {
-        return state_.pBore;
+        return state_.everSolved ? state_.pStored : state_.pBore;
     }
 
     // The lagged cells of the last corrector leave the imposed p_b off the
@@ -293,8 +311,21 @@ void Foam::bpm::boreholeFlowRateFvPatchScalarField::write(Ostream& os) const
     os.writeEntryIfDifferent<word>("Dp", "Dp", params_.DpName);
     os.writeEntryIfDifferent<word>("n", "n", params_.nName);
     os.writeEntryIfDifferent<word>("phi", "phi", params_.phiName);
+    // The state, to 17 digits whatever writePrecision is, so that a
+    // restart continues exactly as the run would have
+    const int precision = os.precision
+    (
+        std::numeric_limits<scalar>::max_digits10
+    );
     os.writeEntry("storedPressure", storedPressure());
     os.writeEntry("conductance", state_.slope);
+    if (state_.everSolved)
+    {
+        os.writeEntry("boreholePressure", state_.pBore);
+        os.writeEntry("solvedPressure", state_.pSolved);
+        os.writeEntry("solvedOutflow", state_.FSolved);
+    }
+    os.precision(precision);
     writeEntry("value", os);
 }
 

@@ -28,7 +28,9 @@ Description
     the bore's own volume balance with the flux that left it in the step
     before, so the injected volume is exact whatever the correctors'
     convergence; it and G are written (storedPressure, conductance) for a
-    restart.
+    restart, with the latest solve (solvedPressure, solvedOutflow) and the
+    imposed p_b (boreholePressure), all to 17 digits: a restart goes on
+    bit for bit as the uninterrupted run.
 
     With a permeability model's mobilityScale S the simulated time runs S
     times faster than the physical one: Q here is the simulated rate, S
@@ -116,8 +118,13 @@ class boreholeFlowRateFvPatchScalarField
             scalar FSolved = 0;
             label nSolved = 0;
 
-            //- A solve has been recorded since the (re)start
+            //- A solve has been recorded (since the start, or by the run
+            //  that wrote the restart's state)
             bool everSolved = false;
+
+            //- At a restart, p_b of the writing run's volume balance (its
+            //  storedPressure), until the first solve
+            scalar pStored = 0;
 
             //- p_b and F the time step started from
             scalar pStart = 0;
