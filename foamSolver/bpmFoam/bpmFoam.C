@@ -33,10 +33,12 @@ Description
          into libdem's fluidForce for the next DEM sub-cycle.
     Without the file, or with fluid off, bpmFoam is DEM only.
 
-    Output: the usual log plus DEM lines; at each write time a row of
-    postProcessing/dem/<startTime>/walls.dat (wall stresses and positions,
-    bonds, breaks), the DEM state <time>/uniform/dem.h5 and demControl
-    and, with the fluid, p, U, phi, n, Ksl, Us, Fp.
+    Output: the usual log plus DEM lines and a progress line (every
+    progressInterval time steps of system/controlDict, default 10, and at
+    every write: t, DEM steps, breaks, bore pressure, ETA); at each write
+    time a row of postProcessing/dem/<startTime>/walls.dat (wall stresses
+    and positions, bonds, breaks), the DEM state <time>/uniform/dem.h5
+    and demControl and, with the fluid, p, U, phi, n, Ksl, Us, Fp.
 
     Restart (SPEC 7): a start time other than 0 (startFrom latestTime or
     startTime) reads the DEM state from <startTime>/uniform/dem.h5 instead
@@ -194,6 +196,7 @@ int main(int argc, char *argv[])
             writeExact(runTime);
 
             #include "demWrite.H"
+            #include "progress.H"
 
             runTime.printExecutionTime(Info);
         }
@@ -275,6 +278,10 @@ int main(int argc, char *argv[])
             {
                 const scalar pBorehole = injection.boreholePressure(p);
                 demWorld.setEventPressure(pBorehole);
+                if (injection.active())
+                {
+                    progressPressure = pBorehole;
+                }
                 injection.write
                 (
                     pBorehole,
@@ -297,6 +304,7 @@ int main(int argc, char *argv[])
             writeExact(runTime);
 
             #include "demWrite.H"
+            #include "progress.H"
 
             Info<< "Coupling: " << couplingSeconds << " s in total ("
                 << nCouplings << " exchanges: location "

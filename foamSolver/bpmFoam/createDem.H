@@ -4,6 +4,22 @@
 // state and the loading programme's position from the start time's
 // uniform/dem.h5 and uniform/demControl, written by demWrite.H (SPEC 7).
 
+// The progress line (progress.H): every progressInterval time steps
+// (system/controlDict, optional, default 10) and at every write
+const label progressInterval =
+    runTime.controlDict().getOrDefault<label>("progressInterval", 10);
+if (progressInterval < 1)
+{
+    FatalIOErrorInFunction(runTime.controlDict())
+        << "Entry 'progressInterval' is " << progressInterval
+        << "; expected a number of time steps >= 1" << nl
+        << exit(FatalIOError);
+}
+
+// The bore's pressure for the progress line (the injection record's;
+// none without one)
+scalar progressPressure = -GREAT;
+
 const bool demRestart = runTime.startTime().value() > 0;
 
 const fileName demStateFile
