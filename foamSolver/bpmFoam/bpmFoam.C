@@ -110,9 +110,15 @@ Usage
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <thread>
+
+#include <signal.h>
+#include <unistd.h>
 #include <optional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
@@ -152,6 +158,59 @@ void writePause(const char* after)
     }
 }
 
+
+//- What a floating-point exception means, written by fpeHandler before
+//  OpenFOAM's stack trace (set at every time step: setFpeMessage)
+char fpeMessage[1024] = "";
+
+//- The SIGFPE handler before fpeHandler (OpenFOAM's, with FOAM_SIGFPE)
+struct sigaction fpePrevious;
+
+void fpeHandler(int sig)
+{
+    // Async-signal-safe: write(2) of a prepared buffer
+    const ssize_t written = ::write(STDERR_FILENO, fpeMessage,
+                                    std::strlen(fpeMessage));
+    static_cast<void>(written);
+    if
+    (
+        fpePrevious.sa_handler != SIG_DFL
+     && fpePrevious.sa_handler != SIG_IGN
+     && fpePrevious.sa_handler != fpeHandler
+    )
+    {
+        fpePrevious.sa_handler(sig);    // its stack trace, then the default
+    }
+    ::signal(sig, SIG_DFL);
+    ::raise(sig);
+}
+
+//- Put fpeHandler in front of the SIGFPE handler OpenFOAM installed
+void installFpeMessage()
+{
+    struct sigaction action;
+    action.sa_handler = fpeHandler;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = 0;
+    sigaction(SIGFPE, &action, &fpePrevious);
+}
+
+//- The message for a floating-point exception in the step to time
+void setFpeMessage(const std::string& time, const std::string& lastWrite)
+{
+    std::snprintf
+    (
+        fpeMessage, sizeof(fpeMessage),
+        "\n--> bpmFoam: floating-point exception in the time step to"
+        " t = %s s: a value overflowed or became NaN (the fluid or the DEM"
+        " diverged: a time step too large, or a sample that came apart)."
+        " Nothing of this time is written; the last time written (or"
+        " started from), %s, is intact. With FOAM_SIGFPE=false bpmFoam"
+        " names the field and cell instead.\n\n",
+        time.c_str(), lastWrite.c_str()
+    );
+}
+
 } // End anonymous namespace
 
 
@@ -172,6 +231,10 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
     #include "createFields.H"
 
+    // The last time written (or started from): named when a run stops
+    // (an escaped particle, a diverged fluid, a libdem error)
+    word lastWriteTime = runTime.timeName();
+
     // libdem reports impossible states (a non-finite position, say) as C++
     // exceptions: turn them into OpenFOAM's fatal error
     try
@@ -179,6 +242,8 @@ int main(int argc, char *argv[])
 
     #include "createDem.H"
     #include "createDemOutput.H"
+
+    installFpeMessage();
 
     if (!couplingProperties.fluid())
     {
@@ -189,6 +254,7 @@ int main(int argc, char *argv[])
             ++runTime;
 
             Info<< "Time = " << runTime.timeName() << nl << endl;
+            setFpeMessage(runTime.timeName(), lastWriteTime);
 
             #include "demEvolve.H"
             #include "demEscape.H"
@@ -249,6 +315,7 @@ int main(int argc, char *argv[])
             ++runTime;
 
             Info<< "Time = " << runTime.timeName() << nl << endl;
+            setFpeMessage(runTime.timeName(), lastWriteTime);
 
             if (couplingProperties.evolveParticles())
             {
@@ -270,6 +337,7 @@ int main(int argc, char *argv[])
                 }
             }
 
+            #include "fluidFinite.H"
             #include "couple.H"
 
             // The borehole pressure of this fluid solution: the record of
@@ -329,7 +397,9 @@ int main(int argc, char *argv[])
     {
         FatalErrorInFunction
             << "DEM (libdem): " << e.what() << nl
-            << "    at time " << runTime.timeName()
+            << "    at time " << runTime.timeName() << ". Nothing of this"
+            << " time is written; the last time written (or started from), "
+            << lastWriteTime << ", is intact"
             << exit(FatalError);
     }
 

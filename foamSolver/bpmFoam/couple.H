@@ -87,6 +87,44 @@
         particleBeta
     );
 
+    // A non-finite fluid force (the fields, or a permeability or drag
+    // computed from them, overflowed) stops the run here, before the DEM
+    // takes it, naming the particle and its cell
+    {
+        label bad = -1;
+        forAll(particleForce, i)
+        {
+            const vector& f = particleForce[i];
+            if
+            (
+                !std::isfinite(f.x()) || !std::isfinite(f.y())
+             || !std::isfinite(f.z())
+            )
+            {
+                bad = i;
+                break;
+            }
+        }
+        if (returnReduce(bad >= 0, orOp<bool>()))
+        {
+            FatalErrorInFunction
+                << "The fluid force on particle id "
+                << (bad >= 0 ? label(demWorld.particles().id[bad]) : -1)
+                << " is not finite at time " << runTime.timeName()
+                << " (its cell "
+                << (bad >= 0 ? couplingParticles.cell()[bad] : -1)
+                << ", processor " << Pstream::myProcNo() << "; p in ["
+                << gMin(p.primitiveField()) << ", "
+                << gMax(p.primitiveField()) << "] Pa, |U| up to "
+                << gMax(mag(U.primitiveField())()) << " m/s)" << nl
+                << "    The coupling diverged: a fluid time step too large,"
+                << " or a sample that came apart. Nothing of this time is"
+                << " written; the last time written (or started from), "
+                << lastWriteTime << ", is intact"
+                << exit(FatalError);
+        }
+    }
+
     couplingParticles.writeForces(particleForce, demWorld.particles());
 
     const auto t3 = clock::now();

@@ -241,9 +241,7 @@ scalar demEscapeMargin = 0;
     }
 }
 
-// The last time written (or started from): named when a run stops on an
-// escaped particle
-word lastWriteTime = runTime.timeName();
+// lastWriteTime (bpmFoam.C): the last time written, named when a run stops
 
 // The DEM time step against the fluid's, however the DEM started
 Info<< "    DEM time step " << demWorld.timeStep() << " s ("
