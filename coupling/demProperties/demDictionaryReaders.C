@@ -51,6 +51,12 @@ namespace
 
 // * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
 
+Foam::string Foam::bpm::boundedExpectation(const char* expected)
+{
+    return string(expected) + " and |value| <= 1e20";
+}
+
+
 void Foam::bpm::invalidEntry
 (
     const dictionary& dict,

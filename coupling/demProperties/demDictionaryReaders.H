@@ -213,8 +213,18 @@ void readWall(const dictionary& dict, dem::Wall& wall);
 
 // * * * * * * * * * * * * * * Checked look-ups  * * * * * * * * * * * * * * //
 
-//- A mandatory scalar that must satisfy valid(value); FatalIOError with
-//  the file, keyword and expected range otherwise
+//- The largest magnitude of any checked entry (1e20): above it a product
+//  of two parameters may overflow (a modulus of 1e300 Pa stopped the DEM
+//  with a floating-point exception), and no rock-mechanics quantity in SI
+//  units comes near it (moduli ~1e11 Pa, lengths ~1e-3 m)
+constexpr scalar maxMagnitude = 1e20;
+
+//- expected + " and |value| <= 1e20"
+string boundedExpectation(const char* expected);
+
+//- A mandatory scalar that must satisfy valid(value) and |value| <=
+//  maxMagnitude; FatalIOError with the file, keyword and expected range
+//  otherwise
 template<class Predicate>
 scalar getChecked
 (

@@ -19,9 +19,9 @@ Foam::scalar Foam::bpm::getChecked
 {
     const scalar value = dict.get<scalar>(keyword);
 
-    if (!valid(value))
+    if (!valid(value) || !(mag(value) <= maxMagnitude))
     {
-        invalidEntry(dict, keyword, value, expected);
+        invalidEntry(dict, keyword, value, boundedExpectation(expected));
     }
 
     return value;
@@ -40,9 +40,9 @@ Foam::scalar Foam::bpm::getCheckedOrDefault
 {
     const scalar value = dict.getOrDefault<scalar>(keyword, deflt);
 
-    if (!valid(value))
+    if (!valid(value) || !(mag(value) <= maxMagnitude))
     {
-        invalidEntry(dict, keyword, value, expected);
+        invalidEntry(dict, keyword, value, boundedExpectation(expected));
     }
 
     return value;

@@ -31,14 +31,24 @@ namespace bpm
 namespace
 {
 
-Foam::scalar readPositive(const Foam::dictionary& dict, const Foam::word& key)
+//- A value in (0, upper]; FatalIOError naming the file and key otherwise.
+//  The upper bounds keep the products of the fluid's terms finite (a
+//  viscosity or compressibility of 1e300 overflowed): far above any fluid
+//  here (rho 1e5 kg/m^3, mu 1e6 Pa s: a bitumen; c_f 1e-3 1/Pa: an ideal
+//  gas at 1 kPa)
+Foam::scalar readPositive
+(
+    const Foam::dictionary& dict,
+    const Foam::word& key,
+    const Foam::scalar upper = 1e20
+)
 {
     const Foam::scalar value = dict.get<Foam::scalar>(key);
-    if (!(value > 0))
+    if (!(value > 0 && value <= upper))
     {
         FatalIOErrorInFunction(dict)
             << "Entry '" << key << "' in " << dict.name() << " is " << value
-            << "; expected a value > 0" << Foam::nl
+            << "; expected a value > 0 and <= " << upper << Foam::nl
             << Foam::exit(Foam::FatalIOError);
     }
     return value;
@@ -125,7 +135,7 @@ Foam::bpm::fluidProperties::fluidProperties(const objectRegistry& obr)
         return;
     }
 
-    rho_.value() = readPositive(*this, "rho");
+    rho_.value() = readPositive(*this, "rho", 1e5);
 
     const bool hasMu = found("mu");
     const bool hasNu = found("nu");
@@ -140,18 +150,18 @@ Foam::bpm::fluidProperties::fluidProperties(const objectRegistry& obr)
 
     nu_.value() =
         hasNu
-      ? readPositive(*this, "nu")
-      : readPositive(*this, "mu")/rho_.value();
+      ? readPositive(*this, "nu", 1e6/rho_.value())
+      : readPositive(*this, "mu", 1e6)/rho_.value();
 
     compressibility_.value() =
         getOrDefault<scalar>("compressibility", 0);
 
-    if (!(compressibility_.value() >= 0))
+    if (!(compressibility_.value() >= 0 && compressibility_.value() <= 1e-3))
     {
         FatalIOErrorInFunction(*this)
             << "Entry 'compressibility' in " << name() << " is "
             << compressibility_.value()
-            << "; expected c_f >= 0 [1/Pa] (0: incompressible)" << nl
+            << "; expected 0 <= c_f <= 1e-3 [1/Pa] (0: incompressible)" << nl
             << exit(FatalIOError);
     }
 
@@ -166,6 +176,13 @@ Foam::bpm::fluidProperties::fluidProperties(const objectRegistry& obr)
                 << exit(FatalIOError);
         }
         p0_.value() = get<scalar>("p0");
+        if (!(mag(p0_.value()) <= 1e10))
+        {
+            FatalIOErrorInFunction(*this)
+                << "Entry 'p0' in " << name() << " is " << p0_.value()
+                << "; expected a pressure [Pa] with |p0| <= 1e10" << nl
+                << exit(FatalIOError);
+        }
     }
 }
 

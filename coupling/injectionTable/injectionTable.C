@@ -414,6 +414,20 @@ Foam::bpm::injectionTable::injectionTable
 }
 
 
+// * * * * * * * * * * * * * * Static Functions  * * * * * * * * * * * * * //
+
+void Foam::bpm::injectionTable::check
+(
+    const dictionary& couplingDict,
+    const fvMesh& mesh
+)
+{
+    injectionPatch(couplingDict, mesh);
+    injectionEndAfterBreaks(couplingDict);
+    injectionStopAfterInitiation(couplingDict);
+}
+
+
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 Foam::scalar Foam::bpm::injectionTable::boreholePressure

@@ -176,6 +176,14 @@ public:
         //  sub-dictionary) and the mesh
         injectionTable(const dictionary& couplingDict, const fvMesh& mesh);
 
+    // Static Member Functions
+
+        //- The injection sub-dictionary's patch, endAfterBreaks and
+        //  stopAfterInitiation checked (FatalIOError naming the file and
+        //  the keyword) without writing anything: bpmFoam checks them
+        //  before any of its tables is opened
+        static void check(const dictionary& couplingDict, const fvMesh& mesh);
+
 
     //- Destructor
     virtual ~injectionTable() = default;

@@ -225,6 +225,7 @@ int main(int argc, char *argv[])
 
     #include "addCheckCaseOptions.H"
     #include "setRootCaseLists.H"
+    #include "checkControlDict.H"
     #include "skipIncompleteTimes.H"
     #include "createTime.H"
     #include "setRestartTime.H"

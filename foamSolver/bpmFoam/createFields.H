@@ -62,6 +62,9 @@ if (couplingProperties.fluid())
     // The bore pressure as a traction on the bore wall (optional)
     boreTraction = bpm::boreholeTraction::New(couplingProperties, mesh);
 
+    // The injection record's entries, before any table is opened
+    bpm::injectionTable::check(couplingProperties, mesh);
+
     if (fluidPtr().variable() && !permeability->active())
     {
         FatalIOErrorInFunction(fluidPtr())

@@ -33,6 +33,15 @@
 
     const double dt = demWorld.timeStep();
     const double behind = runTime.value() - demWorld.time();
+    if (!(behind/dt < 1e9))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "Entry 'deltaT' " << runTime.deltaTValue() << " s: the DEM,"
+            << " " << behind << " s behind the fluid time " << runTime.value()
+            << " s, would run " << behind/dt << " steps of " << dt << " s in"
+            << " one time step (more than 1e9). A fluid time step of a few"
+            << " hundred DEM steps is usual" << nl << exit(FatalIOError);
+    }
     const std::uint64_t nSteps =
         behind > 0 ? std::uint64_t(std::floor(behind/dt + 1e-6)) : 0;
 
@@ -72,7 +81,7 @@
     Info<< "DEM: " << label(nSteps) << " steps of " << dt
         << " s, t = " << demWorld.time() << " s, "
         << label(seconds > 0 ? scalar(nSteps)/seconds : 0) << " steps/s, ETA "
-        << label(eta + 0.5) << " s" << nl
+        << std::round(eta) << " s" << nl
         << "DEM: bonds " << label(demWorld.nBonds()) << ", broken "
         << nDemTension + nDemShear << " (tension " << nDemTension
         << ", shear " << nDemShear << ")" << nl

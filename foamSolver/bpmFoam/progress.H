@@ -24,5 +24,5 @@ if (runTime.writeTime() || runTime.timeIndex() % progressInterval == 0)
         Info<< ", bore pressure " << progressPressure << " Pa";
     }
     Info<< ", " << label(elapsed + 0.5) << " s elapsed, ETA "
-        << label(eta + 0.5) << " s" << nl << endl;
+        << std::round(eta) << " s" << nl << endl;
 }

@@ -9,20 +9,9 @@
 // leaves the directories as they are (a missing state stops the run,
 // createDem.H).
 {
-    const fileName controlDictFile
-    (
-        args.rootPath()/args.globalCaseName()/"system"/"controlDict"
-    );
-    IFstream controlDictStream(controlDictFile);
-    const dictionary controlDictEntries
-    (
-        controlDictStream.good() ? dictionary(controlDictStream)
-      : dictionary()
-    );
-
     if
     (
-        controlDictEntries.getOrDefault<word>("startFrom", "latestTime")
+        controlDictEntries.getOrDefault<word>("startFrom", "startTime")
      == "latestTime"
     )
     {
