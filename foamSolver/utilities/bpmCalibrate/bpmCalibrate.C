@@ -459,6 +459,9 @@ int main(int argc, char *argv[])
 
     const dem::LabTestLog quiet;
 
+    // Wall-clock seconds of the iterations so far (the progress line)
+    scalar iterationSeconds = 0;
+
     for (label iter = 1; iter <= calib.maxIterations; ++iter)
     {
         const auto t0 = std::chrono::steady_clock::now();
@@ -589,6 +592,18 @@ int main(int argc, char *argv[])
         (
             std::chrono::steady_clock::now() - t0
         ).count();
+        iterationSeconds += rec.seconds;
+
+        // Progress: this iteration of at most maxIterations, and the time
+        // left if every remaining one runs (the mean rate so far)
+        Info<< "    progress: iteration " << iter << " of at most "
+            << calib.maxIterations << ", " << rec.seconds << " s ("
+            << iterationSeconds << " s in all); at most "
+            << std::round
+               (
+                   iterationSeconds/iter*(calib.maxIterations - iter)
+               )
+            << " s left" << nl;
 
         Info<< "    sample " << rec.nParticles << " particles, " << rec.nBonds
             << " bonds, porosity " << rec.porosity << nl
