@@ -582,16 +582,15 @@ void Foam::bpm::injectionTable::write
 
     OFstream& os = file();
 
-    // The pressure to 17 digits: a restart reads the rows back into the
-    // breakdown pick (readEarlierRows), which must see what this run saw
+    // The pressure at the table's precision (10 digits): plotInjection's
+    // offline pick reads it, and the fracturing -tests check that it
+    // agrees with the online one; at 17 digits one run's offline pick
+    // moved a row. A restart reads the earlier rows back from here
+    // (readEarlierRows): only the pick's mean since the injection began
+    // uses them (the window is the restart's own rows as long as the
+    // restart is a window before breakdown)
     writeCurrentTime(os);
-    const int precision = os.precision
-    (
-        std::numeric_limits<scalar>::max_digits10
-    );
-    os  << tab << boreholePressure;
-    os.precision(precision);
-    os  << tab << nBonds << tab << nBroken
+    os  << tab << boreholePressure << tab << nBonds << tab << nBroken
         << tab << nTension << tab << nShear << tab << pInitiation << endl;
 }
 
