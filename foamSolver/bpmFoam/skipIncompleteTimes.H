@@ -8,66 +8,64 @@
 // initial conditions) is never touched. startFrom startTime or firstTime
 // leaves the directories as they are (a missing state stops the run,
 // createDem.H).
+if
+(
+    controlDictEntries.getOrDefault<word>("startFrom", "startTime")
+ == "latestTime"
+)
 {
-    if
-    (
-        controlDictEntries.getOrDefault<word>("startFrom", "startTime")
-     == "latestTime"
-    )
+    const fileName caseDir(args.path());
+    const instantList times(TimePaths::findTimes(caseDir));
+
+    // The complete writes of every processor
+    List<wordList> completeTimes(Pstream::nProcs());
+    DynamicList<word> mine;
+    for (const instant& t : times)
     {
-        const fileName caseDir(args.path());
-        const instantList times(TimePaths::findTimes(caseDir));
-
-        // The complete writes of every processor
-        List<wordList> completeTimes(Pstream::nProcs());
-        DynamicList<word> mine;
-        for (const instant& t : times)
+        const fileName marker(caseDir/t.name()/"uniform"/"demControl");
+        if (t.value() > 0 && isFile(marker))
         {
-            const fileName marker(caseDir/t.name()/"uniform"/"demControl");
-            if (t.value() > 0 && isFile(marker))
-            {
-                mine.append(t.name());
-            }
+            mine.append(t.name());
         }
-        completeTimes[Pstream::myProcNo()] = mine;
-        Pstream::gatherList(completeTimes);
-        Pstream::scatterList(completeTimes);
+    }
+    completeTimes[Pstream::myProcNo()] = mine;
+    Pstream::gatherList(completeTimes);
+    Pstream::scatterList(completeTimes);
 
-        // The latest time complete on all of them (0 if none)
-        scalar lastComplete = 0;
-        for (const word& name : completeTimes[0])
+    // The latest time complete on all of them (0 if none)
+    scalar lastComplete = 0;
+    for (const word& name : completeTimes[0])
+    {
+        bool everywhere = true;
+        for (const wordList& other : completeTimes)
         {
-            bool everywhere = true;
-            for (const wordList& other : completeTimes)
-            {
-                everywhere = everywhere && other.found(name);
-            }
-            scalar t = 0;
-            if (everywhere && readScalar(name, t))
-            {
-                lastComplete = max(lastComplete, t);
-            }
+            everywhere = everywhere && other.found(name);
         }
-
-        for (const instant& t : times)
+        scalar t = 0;
+        if (everywhere && readScalar(name, t))
         {
-            if (t.value() > lastComplete && t.value() > 0)
-            {
-                const fileName dir(caseDir/t.name());
-                const fileName aside(dir + ".incomplete");
-                rmDir(aside);
-                mv(dir, aside);
-                WarningInFunction
-                    << "Time directory " << dir << " is incomplete (no "
-                    << "uniform/demControl, the last file of a write: the "
-                    << "run was stopped while writing it" << nl
-                    << "    or on another processor): moved to "
-                    << aside.name() << "; the run starts from the last "
-                    << "complete write, "
-                    << (lastComplete > 0 ? Time::timeName(lastComplete)
-                                         : word("0"))
-                    << nl << endl;
-            }
+            lastComplete = max(lastComplete, t);
+        }
+    }
+
+    for (const instant& t : times)
+    {
+        if (t.value() > lastComplete && t.value() > 0)
+        {
+            const fileName dir(caseDir/t.name());
+            const fileName aside(dir + ".incomplete");
+            rmDir(aside);
+            mv(dir, aside);
+            WarningInFunction
+                << "Time directory " << dir << " is incomplete (no "
+                << "uniform/demControl, the last file of a write: the "
+                << "run was stopped while writing it" << nl
+                << "    or on another processor): moved to "
+                << aside.name() << "; the run starts from the last "
+                << "complete write, "
+                << (lastComplete > 0 ? Time::timeName(lastComplete)
+                                     : word("0"))
+                << nl << endl;
         }
     }
 }
