@@ -31,8 +31,10 @@
     // normal components added in series (a weighted harmonic mean, the
     // two-point transmissibility of reservoir simulators): a face between
     // tight rock and an open cell is as tight as the rock half of it
-    // (a linear mean would make it as open as the open half). Boundary
-    // faces take their cell's.
+    // (a linear mean would make it as open as the open half). A coupled
+    // (processor) face takes the same mean with the neighbour processor's
+    // cell, so that both sides hold one coefficient (the matrix stays
+    // symmetric in parallel); other boundary faces take their cell's.
     surfaceScalarField rTUn
     (
         IOobject("rTUn", runTime.timeName(), mesh),
@@ -55,9 +57,24 @@
             fvsPatchScalarField& pr = rTUn.boundaryFieldRef()[patchi];
             const vectorField& pn = Sn.boundaryField()[patchi];
             const labelUList& fc = mesh.boundary()[patchi].faceCells();
-            forAll(pr, i)
+            const fvPatchTensorField& rTUp = rTU.boundaryField()[patchi];
+            if (rTUp.coupled())
             {
-                pr[i] = pn[i] & rTU[fc[i]] & pn[i];
+                const tensorField rTUnei(rTUp.patchNeighbourField());
+                const scalarField& wp = w.boundaryField()[patchi];
+                forAll(pr, i)
+                {
+                    const scalar rP = pn[i] & rTU[fc[i]] & pn[i];
+                    const scalar rN = pn[i] & rTUnei[i] & pn[i];
+                    pr[i] = 1/(wp[i]/rP + (1 - wp[i])/rN);
+                }
+            }
+            else
+            {
+                forAll(pr, i)
+                {
+                    pr[i] = pn[i] & rTU[fc[i]] & pn[i];
+                }
             }
         }
     }
@@ -151,6 +168,16 @@
         forAll(pumpingf, facei)
         {
             pumpingf[facei] = min(pumping[own[facei]], pumping[nei[facei]]);
+        }
+        // A processor face: the same with the neighbour processor's cell
+        forAll(pumpingf.boundaryField(), patchi)
+        {
+            const fvPatchScalarField& pp = pumping.boundaryField()[patchi];
+            if (pp.coupled())
+            {
+                pumpingf.boundaryFieldRef()[patchi] =
+                    min(pp.patchInternalField(), pp.patchNeighbourField());
+            }
         }
     }
     const surfaceScalarField phiSkeleton
