@@ -78,8 +78,9 @@ def internalField(path, n=None):
     """The internalField of an ascii OpenFOAM field file.
 
     nonuniform List<scalar>: shape (N,); List<vector> (or any other
-    parenthesised type): shape (N, k). uniform: n copies of the value,
-    or one (shape (1,) or (1, k)) when n is None.
+    parenthesised type): shape (N, k); an empty list: shape (0,).
+    uniform: n copies of the value, or one (shape (1,) or (1, k)) when n
+    is None.
     """
     text = open(path).read()
     start = text.index("internalField")
@@ -90,10 +91,15 @@ def internalField(path, n=None):
             row = [float(x) for x in value.strip("()").split()]
             return np.tile(row, (1 if n is None else n, 1))
         return np.full(1 if n is None else n, float(value))
+    if re.compile(r"internalField\s+nonuniform\s+0\s*\(\s*\)").match(
+            text, start):
+        return np.zeros(0)
     m = _nonuniform.match(text, start)
     if m is None:
         raise ValueError("%s: no ascii internalField" % path)
     kind, count = m.group(1), int(m.group(2))
+    if count == 0:
+        return np.zeros(0)
     if kind == "scalar":
         body = text[m.end():text.index(")", m.end())]
         return np.array(body.split(), dtype=float).reshape(count)
