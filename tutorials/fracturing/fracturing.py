@@ -48,6 +48,8 @@ import subprocess
 
 import numpy as np
 
+import bpmCheck
+
 
 def entry(path, name):
     return subprocess.run(["foamDictionary", "-entry", name, "-value", path],
@@ -404,17 +406,13 @@ def microcrackSample(sampleDir):
         nMax=run.nMax())
 
 
-class Check:
-    """pass/fail lines 'check: pass: ...' / 'check: FAIL: ...'; finish()
-    prints the verdict and exits 1 on any failure"""
+class Check(bpmCheck.Check):
+    """pass/fail lines 'check: pass: ...' / 'check: FAIL: ...'
+    (bpmCheck.Check's expect); finish() prints the verdict and exits 1 on
+    any failure"""
 
     def __init__(self):
-        self.failed = []
-
-    def expect(self, cond, what):
-        print(("check: pass: " if cond else "check: FAIL: ") + what)
-        if not cond:
-            self.failed.append(what)
+        super().__init__(prefix="check: ")
 
     def runChecks(self, r, ref):
         """a study's checks of one run (a row of its table.dat: name,
