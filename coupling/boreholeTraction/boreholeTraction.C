@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "boreholeTraction.H"
+#include "syncTools.H"
 #include "boreExposure.hpp"
 #include "surfaceFields.H"
 
@@ -338,12 +339,35 @@ const Foam::volScalarField& Foam::bpm::boreholeTraction::loadPressure
     // beside the cell holds the bore's fluid, a mean would put a drop
     // between the crack and the bore and its gradient would throw the
     // crack mouth's particles into the bore
+    // In parallel the set and the fill continue across processor faces
+    // (the neighbour processor's cells by swapBoundaryCellList, each step
+    // on every processor until no processor has more to do), so that a
+    // decomposed run fills as the serial one
     const scalarField& d = particles.d();
     const scalar band = boreRadius_ + (d.size() ? max(d) : 0);
     const vectorField& C = mesh_.C();
     const labelUList& own = mesh_.owner();
     const labelUList& nei = mesh_.neighbour();
     const cellList& cells = mesh_.cells();
+    const label nInternal = mesh_.nInternalFaces();
+
+    // The boundary faces on coupled patches
+    const polyBoundaryMesh& pbm = mesh_.boundaryMesh();
+    boolList coupledFace(mesh_.nBoundaryFaces(), false);
+    DynamicList<label> coupledFaces;
+    forAll(pbm, pi)
+    {
+        if (pbm[pi].coupled())
+        {
+            for (label f = pbm[pi].start(); f < pbm[pi].start() + pbm[pi].size(); ++f)
+            {
+                coupledFace[f - nInternal] = true;
+                coupledFaces.append(f);
+            }
+        }
+    }
+    const bool coupled = returnReduce(coupledFaces.size(), sumOp<label>()) > 0;
+    const labelUList& faceOwner = mesh_.faceOwner();
 
     const auto isOpen = [&](const label c)
     {
@@ -364,33 +388,78 @@ const Foam::volScalarField& Foam::bpm::boreholeTraction::loadPressure
         }
     }
     DynamicList<label> set(front);
-    while (front.size())
+    while (true)
     {
-        DynamicList<label> next;
-        for (const label c : front)
+        while (front.size())
         {
-            for (const label f : cells[c])
+            DynamicList<label> next;
+            for (const label c : front)
             {
-                if (f >= mesh_.nInternalFaces())
+                for (const label f : cells[c])
                 {
-                    continue;
-                }
-                const label o = own[f] == c ? nei[f] : own[f];
-                if (!state[o] && isOpen(o))
-                {
-                    state[o] = 1;
-                    next.append(o);
-                    set.append(o);
+                    if (f >= nInternal)
+                    {
+                        continue;
+                    }
+                    const label o = own[f] == c ? nei[f] : own[f];
+                    if (!state[o] && isOpen(o))
+                    {
+                        state[o] = 1;
+                        next.append(o);
+                        set.append(o);
+                    }
                 }
             }
+            front.transfer(next);
         }
-        front.transfer(next);
+        if (!coupled)
+        {
+            break;
+        }
+        // Across the coupled faces: an open cell beside a set cell
+        labelList inSet(state.size());
+        forAll(state, c)
+        {
+            inSet[c] = state[c];
+        }
+        labelList nbrInSet;
+        syncTools::swapBoundaryCellList(mesh_, inSet, nbrInSet);
+        for (const label f : coupledFaces)
+        {
+            const label c = faceOwner[f];
+            if (nbrInSet[f - nInternal] && !state[c] && isOpen(c))
+            {
+                state[c] = 1;
+                front.append(c);
+                set.append(c);
+            }
+        }
+        if (returnReduce(front.size(), sumOp<label>()) == 0)
+        {
+            break;
+        }
     }
 
     scalarField& pl = pLoad.primitiveFieldRef();
     const scalarField& pc = p.primitiveField();
     for (label pass = 0; pass < 100; ++pass)
     {
+        // The neighbour processors' cells: in the set, and their value
+        labelList nbrState;
+        scalarList nbrValue;
+        if (coupled)
+        {
+            labelList st(state.size());
+            scalarField val(state.size());
+            forAll(state, c)
+            {
+                st[c] = state[c];
+                val[c] = state[c] == 2 ? pl[c] : pc[c];
+            }
+            syncTools::swapBoundaryCellList(mesh_, st, nbrState);
+            syncTools::swapBoundaryCellList(mesh_, val, nbrValue);
+        }
+
         DynamicList<label> assigned;
         DynamicList<scalar> value;
         for (const label c : set)
@@ -403,8 +472,14 @@ const Foam::volScalarField& Foam::bpm::boreholeTraction::loadPressure
             bool found = false;
             for (const label f : cells[c])
             {
-                if (f >= mesh_.nInternalFaces())
+                if (f >= nInternal)
                 {
+                    const label bf = f - nInternal;
+                    if (coupled && coupledFace[bf] && nbrState[bf] != 1)
+                    {
+                        highest = max(highest, nbrValue[bf]);
+                        found = true;
+                    }
                     continue;
                 }
                 const label o = own[f] == c ? nei[f] : own[f];
@@ -420,7 +495,7 @@ const Foam::volScalarField& Foam::bpm::boreholeTraction::loadPressure
                 value.append(highest);
             }
         }
-        if (assigned.empty())
+        if (returnReduce(assigned.size(), sumOp<label>()) == 0)
         {
             break;
         }
@@ -434,6 +509,32 @@ const Foam::volScalarField& Foam::bpm::boreholeTraction::loadPressure
     // The patch: its cells' values
     pLoad.boundaryFieldRef()[patchi_] ==
         pLoad.boundaryField()[patchi_].patchInternalField();
+
+    // The processor patches: the neighbours' filled values (the gradient of
+    // the load pressure across them); the other patches keep p's
+    if (coupled)
+    {
+        auto& bf = pLoad.boundaryFieldRef();
+        const label nReq = Pstream::nRequests();
+        forAll(bf, pi)
+        {
+            if (bf[pi].coupled())
+            {
+                bf[pi].initEvaluate(Pstream::defaultCommsType);
+            }
+        }
+        if (Pstream::defaultCommsType == Pstream::commsTypes::nonBlocking)
+        {
+            Pstream::waitRequests(nReq);
+        }
+        forAll(bf, pi)
+        {
+            if (bf[pi].coupled())
+            {
+                bf[pi].evaluate(Pstream::defaultCommsType);
+            }
+        }
+    }
     return pLoad;
 }
 
