@@ -195,24 +195,32 @@ void Foam::bpm::couplingParticles::writeForces
         return;
     }
 
-    // Parallel: each particle's force comes from the one processor that
-    // couples it (zero from the others); the sum, computed on the master
-    // and sent to all, gives every copy of the DEM the same forces
-    List<vector> total(force.size(), Zero);
+    // Parallel: force is the sum over the processors (sumOverProcessors),
+    // the same on every processor, so every copy of the DEM gets the same
+    // forces
     forAll(force, i)
     {
-        if (cell_[i] >= 0)
-        {
-            total[i] = force[i];
-        }
+        particles.fluidForce[i] = toDem(force[i]);
     }
-    Pstream::listCombineGather(total, plusEqOp<vector>());
-    Pstream::listCombineScatter(total);
+}
 
-    forAll(total, i)
+
+void Foam::bpm::couplingParticles::sumOverProcessors
+(
+    vectorField& force,
+    scalarField& beta
+) const
+{
+    if (!Pstream::parRun())
     {
-        particles.fluidForce[i] = toDem(total[i]);
+        return;
     }
+    // The sum computed on the master and sent to all: the same bits on
+    // every processor
+    Pstream::listCombineGather(force, plusEqOp<vector>());
+    Pstream::listCombineScatter(force);
+    Pstream::listCombineGather(beta, plusEqOp<scalar>());
+    Pstream::listCombineScatter(beta);
 }
 
 

@@ -143,9 +143,21 @@ public:
             //  every particle in the mesh
             void update(const dem::Particles& particles);
 
+            //- In parallel, sum each particle's force and drag coefficient
+            //  over the processors (each has the part of its own cells: the
+            //  coupling processor's drag and traction, and the Darcy drag
+            //  of every processor holding part of the particle), so that
+            //  every processor has the whole; nothing in serial
+            void sumOverProcessors
+            (
+                vectorField& force,
+                scalarField& beta
+            ) const;
+
             //- Write force (one per particle, in the order of the last
-            //  update) into libdem's fluidForce; particles outside the mesh
-            //  get zero
+            //  update; in parallel already summed over the processors by
+            //  sumOverProcessors) into libdem's fluidForce; particles
+            //  outside the mesh get zero
             void writeForces
             (
                 const vectorField& force,

@@ -81,6 +81,10 @@
         );
     }
 
+    // In parallel every processor holding part of a particle spreads its
+    // momentum over its own cells: the whole force and drag coefficient
+    couplingParticles.sumOverProcessors(particleForce, particleBeta);
+
     exchange.update
     (
         couplingParticles, voidFraction->weights(), particleForce,
@@ -91,6 +95,8 @@
     // computed from them, overflowed) stops the run here, before the DEM
     // takes it, naming the particle and its cell
     {
+        // (the forces are the same on every processor: the first bad
+        // particle, its cell on the processor that couples it)
         label bad = -1;
         forAll(particleForce, i)
         {
@@ -107,13 +113,25 @@
         }
         if (returnReduce(bad >= 0, orOp<bool>()))
         {
+            label badCell = -1, badProc = -1;
+            if (bad >= 0 && couplingParticles.cell()[bad] >= 0)
+            {
+                badCell = couplingParticles.cell()[bad];
+                badProc = Pstream::myProcNo();
+            }
+            reduce(badProc, maxOp<label>());
+            if (badProc != Pstream::myProcNo())
+            {
+                badCell = -1;
+            }
+            reduce(badCell, maxOp<label>());
             FatalErrorInFunction
                 << "The fluid force on particle id "
                 << (bad >= 0 ? label(demWorld.particles().id[bad]) : -1)
                 << " is not finite at time " << runTime.timeName()
-                << " (its cell "
-                << (bad >= 0 ? couplingParticles.cell()[bad] : -1)
-                << ", processor " << Pstream::myProcNo() << "; p in ["
+                << " (its cell " << badCell
+                << (Pstream::parRun() ? ", processor " + Foam::name(badProc) : "")
+                << "; p in ["
                 << gMin(p.primitiveField()) << ", "
                 << gMax(p.primitiveField()) << "] Pa, |U| up to "
                 << gMax(mag(U.primitiveField())()) << " m/s)" << nl

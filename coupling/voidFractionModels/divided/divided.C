@@ -149,10 +149,21 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
     const scalarField& d = particles.d();
     const scalarField& V = particles.V();
     const scalar share = 1.0/offsets_.size();
+    const label nParticles = cell.size();
+    const bool parallel = Pstream::parRun();
 
     const boundBox& bounds = mesh_.bounds();
 
-    weights_.clear();
+    // Each particle's cells and point counts in this processor's mesh
+    // (rows: particle i owns start[i] to start[i+1]-1); whole: the sphere
+    // in its centre's cell. The weights are made from them below, once the
+    // counts of every processor are known
+    DynamicList<label> rowStart(nParticles + 1);
+    DynamicList<label> rowCell(nParticles);
+    DynamicList<label> rowCount(nParticles);
+    labelList nIn(nParticles, Zero);
+    boolList whole(nParticles, false);
+    rowStart.append(0);
 
     // Cells of one particle's points and their counts (at most M)
     DynamicList<label> pointCells(offsets_.size());
@@ -166,7 +177,7 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
         // part of it inside the mesh counts (no bias at a cut boundary)
         if (cell[i] < 0 && !bounds.overlaps(x[i], r*r))
         {
-            weights_.endParticle();
+            rowStart.append(rowCell.size());
             continue;
         }
 
@@ -175,14 +186,13 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
         if (cell[i] >= 0 && sphereInCell(x[i], r, cell[i]))
         {
             solid[cell[i]] += V[i];
-            weights_.append(cell[i], 1);
-            weights_.endParticle();
+            whole[i] = true;
+            rowStart.append(rowCell.size());
             continue;
         }
 
         pointCells.clear();
         pointCounts.clear();
-        label nIn = 0;
         label lastCelli = -1;
 
         for (const vector& c : offsets_)
@@ -198,7 +208,7 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
             {
                 solid[celli] += share*V[i];
 
-                ++nIn;
+                ++nIn[i];
                 const label k = pointCells.find(celli);
                 if (k < 0)
                 {
@@ -211,21 +221,55 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
                 }
             }
         }
+        rowCell.append(pointCells);
+        rowCount.append(pointCounts);
+        rowStart.append(rowCell.size());
+    }
 
-        // The momentum of a coupled particle goes to the cells of its
-        // points inside the mesh, in the shares of its volume there
-        // (normalised: all of the particle's force reaches the fluid)
-        if (cell[i] >= 0)
+    // In parallel a particle that straddles a processor face has points in
+    // the cells of several processors: its shares are of all its points in
+    // the mesh, on every processor, and every processor holding some of
+    // them spreads the particle's momentum over its own cells (the
+    // particles' forces are summed over the processors before the
+    // exchange: couplingParticles::sumOverProcessors). A particle coupled
+    // by no processor (centre outside the whole mesh) has no entries, as in
+    // serial
+    labelList nInAll(nIn);
+    labelList coupledAll(nParticles, Zero);
+    if (parallel)
+    {
+        forAll(cell, i)
         {
-            if (nIn == 0)
+            coupledAll[i] = (cell[i] >= 0);
+        }
+        Pstream::listCombineGather(nInAll, plusEqOp<label>());
+        Pstream::listCombineScatter(nInAll);
+        Pstream::listCombineGather(coupledAll, plusEqOp<label>());
+        Pstream::listCombineScatter(coupledAll);
+    }
+
+    weights_.clear();
+
+    forAll(cell, i)
+    {
+        if (whole[i])
+        {
+            weights_.append(cell[i], 1);
+        }
+        else if (cell[i] >= 0 || (parallel && coupledAll[i] > 0))
+        {
+            // The momentum of a coupled particle goes to the cells of its
+            // points inside the mesh, in the shares of its volume there
+            // (normalised: all of the particle's force reaches the fluid)
+            if (nInAll[i] == 0 && cell[i] >= 0)
             {
                 // Every point outside: possible only for a particle
                 // smaller than the lattice spacing at a boundary
                 weights_.append(cell[i], 1);
             }
-            forAll(pointCells, k)
+            for (label k = rowStart[i]; k < rowStart[i + 1]; ++k)
             {
-                weights_.append(pointCells[k], scalar(pointCounts[k])/nIn);
+                weights_.append(rowCell[k], scalar(rowCount[k])/nInAll[i]);
             }
         }
         weights_.endParticle();

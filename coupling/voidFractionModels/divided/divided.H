@@ -27,7 +27,14 @@ Description
     lattice points inside the mesh, in proportion to the points in each
     (bpm::particleCellWeights, bpm::momentumExchange), so the fluid's drag
     source and Fp are the particles' forces cell by cell, and their sums
-    over the cells equal the sums over the particles to round-off.
+    over the cells equal the sums over the particles to round-off. In
+    parallel a particle that straddles a processor face has lattice points
+    in the cells of several processors: its shares are over all its points
+    in the mesh (the counts summed over the processors), and each
+    processor holding some of them spreads the particle's momentum over its
+    own cells, so a decomposed run splits it as the serial one does (the
+    forces are summed over the processors before the exchange,
+    couplingParticles::sumOverProcessors).
 
     Points are located from the centre's cell (the previous point's cell,
     the centre's cell and its neighbours with the face-plane test, then the

@@ -120,14 +120,12 @@ for case, decomposed, fmt in (("serial", False, "binary"),
 
     # ---- ParaView's OpenFOAM reader on the case ----------------------------
     t, lag, mesh = foamLagrangian(case, decomposed)
-    # The clouds hold the particles and bond centres in the mesh: all of
-    # them in serial/; decomposed/ ends as its coupling begins to diverge,
-    # a particle pushed into the bore (outside the mesh) by then
+    # The clouds hold the particles and bond centres in the mesh (all of
+    # them here; counted with ParaView's cell locator)
     nPin = inMesh(mesh, h["particles/x"][:])
     nBin = inMesh(mesh, bc)
-    if case == "serial":
-        expect(nPin == nP and nBin == nB,
-               "serial: every particle and bond centre is in the mesh")
+    expect(nPin == nP and nBin == nB,
+           "%s: every particle and bond centre is in the mesh" % case)
     expect(abs(t - float(os.path.basename(last))) < 1e-12,
            "%s: the reader's last time is the last write (%g)" % (case, t))
     expect(set(lag) == {"dem", "brokenBonds"},
@@ -206,6 +204,32 @@ for case, decomposed, fmt in (("serial", False, "binary"),
     expect(ok and worst < 1e-15,
            "%s: 5 particle frames: positions, nBonds, displacement"
            " (|error| %.1e m)" % (case, worst))
+
+# ---- decomposed against serial ---------------------------------------------
+# The same case on 2 processors couples as the serial run: the fluid
+# forces of the first write (8e-05 s, before any break) agree to 1e-11
+# relative (measured 8e-14: the parallel sums of the pressure solve), the
+# positions bit for bit; then breaks amplify round-off (measured 6e-10 at
+# 0.24 ms, 3e-5 at 0.32 ms), so the end is compared by its break count,
+# within 3 (a tenth; measured equal, 36)
+def state(root, t):
+    f = h5py.File("%s/%s/uniform/dem.h5" % (root, t), "r")
+    o = np.argsort(f["particles/id"][:])
+    return f, f["particles/x"][:][o], f["particles/fluidForce"][:][o]
+
+
+_, xs, Fs = state("serial", "8e-05")
+_, xp, Fp = state("decomposed/processor0", "8e-05")
+rel = float(np.abs(Fp - Fs).max()/np.abs(Fs).max())
+expect(rel < 1e-11 and np.array_equal(xs, xp),
+       "decomposed: first write's fluid forces as serial's (%.1e relative),"
+       " positions bit for bit" % rel)
+ls, lp = lastState("serial"), lastState("decomposed/processor0")
+ns = h5py.File(ls + "/uniform/dem.h5", "r")["breaks/time"].shape[0]
+nd = h5py.File(lp + "/uniform/dem.h5", "r")["breaks/time"].shape[0]
+expect(os.path.basename(ls) == os.path.basename(lp) and abs(ns - nd) <= 3,
+       "decomposed: runs to the end (%s s) with %d breaks (serial %d)"
+       % (os.path.basename(lp), nd, ns))
 
 # ---- the render ---------------------------------------------------------------
 pngs = sorted(glob.glob("serial/postProcessing/bpmReplay/frames/cracks_*.png"))
