@@ -13,20 +13,39 @@
 
     demOutput.collectBreaks(demWorld);
 
+    // The particles have moved since the last exchange (the DEM stepped,
+    // or this is the first): else their cells, the void fraction and the
+    // bonds are the last exchange's (the same on every processor: the DEM
+    // is replicated)
+    const bool demMoved =
+        coupledParticles != label(demWorld.particles().size())
+     || coupledDemSteps != demWorld.stepCount();
+    coupledParticles = label(demWorld.particles().size());
+    coupledDemSteps = demWorld.stepCount();
+
     const auto t0 = clock::now();
 
-    couplingParticles.update(demWorld.particles());
+    if (demMoved)
+    {
+        couplingParticles.update(demWorld.particles());
+    }
 
     const auto t1 = clock::now();
 
-    voidFraction->setVoidFraction(couplingParticles, n);
+    if (demMoved)
+    {
+        voidFraction->setVoidFraction(couplingParticles, n);
+    }
     nf = fvc::interpolate(n);
     nPhi = nf*phi;
 
     // The cells' permeability from the bonds (intact and broken) and n
     if (permeability->active())
     {
-        bondNetwork.update(demWorld);
+        if (demMoved)
+        {
+            bondNetwork.update(demWorld);
+        }
         permeability->update
         (
             couplingParticles, voidFraction->weights(), bondNetwork, n, U,

@@ -9,6 +9,13 @@ bpm::momentumExchange exchange(mesh);
 // The bonds as the permeability model sees them (intact, broken)
 bpm::bondNetwork bondNetwork;
 
+// The DEM step count and particle count of the last exchange's location:
+// the second exchange of a fluid step (after the fluid solve, the DEM not
+// stepped since) reuses the location, the void fraction and the bond
+// network (couple.H)
+std::uint64_t coupledDemSteps = 0;
+label coupledParticles = -1;
+
 // Per-particle fluid force [N] and drag coefficient [kg/s]
 vectorField particleForce;
 scalarField particleBeta;
