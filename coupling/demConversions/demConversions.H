@@ -20,6 +20,7 @@ Description
 #include "wordList.H"
 
 #include "dem/Vec3.hpp"
+#include "dem/Wall.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -44,10 +45,15 @@ inline vector toFoam(const dem::Vec3& v)
 //  (x-, x+, y-, y+, z-, z+; normals point into the sample)
 inline const wordList& boxWallNames()
 {
-    static const wordList names
-    ({
-        "xMin", "xMax", "yMin", "yMax", "zMin", "zMax"
-    });
+    static const wordList names = []()
+    {
+        wordList n(dem::nBoxWalls);
+        forAll(n, k)
+        {
+            n[k] = dem::boxWallName(dem::BoxWall(k));
+        }
+        return n;
+    }();
     return names;
 }
 

@@ -109,15 +109,14 @@ dem::MicrocrackParameters Foam::bpm::microcrackParameters
     }
 
     const auto& W = sample.walls();
-    if (W.size() < 6)
+    if (W.size() < std::size_t(dem::nBoxWalls))
     {
         FatalErrorInFunction
             << "The sample has no box walls (genesis's six): no box for the"
             << " microcracks of " << dict.name()
             << exit(FatalError);
     }
-    mp.lo = {W[0].point.x, W[2].point.y, W[4].point.z};
-    mp.hi = {W[1].point.x, W[3].point.y, W[5].point.z};
+    dem::boxWallBounds(W, mp.lo, mp.hi);
     return mp;
 }
 

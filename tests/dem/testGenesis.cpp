@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
+#include <string>
 
 using namespace dem;
 
@@ -447,4 +449,46 @@ TEST_CASE("genesis: a refinement zone about the borehole",
     bad = gp;
     bad.packing.refinement.radius = -1.0;
     CHECK_THROWS_AS(packBox(bad.packing), std::invalid_argument);
+}
+
+
+TEST_CASE("BoxWall: addPacking's six walls by name", "[unit][genesis]")
+{
+    // A one-particle packing in a box (0.1, 0.2, 0.3) - (1.1, 2.2, 3.3),
+    // after two walls already in the world
+    World w(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+    w.addWall(Wall{});
+    w.addWall(Wall{});
+    Packing pk;
+    pk.x = {{0.5, 1.0, 1.5}};
+    pk.radius = {0.05};
+    pk.lo = {0.1, 0.2, 0.3};
+    pk.hi = {1.1, 2.2, 3.3};
+    pk.porosity = 0.5;
+    addPacking(w, pk, 2600.0);
+
+    const std::vector<Wall> box(w.walls().begin() + 2, w.walls().end());
+    REQUIRE(box.size() == std::size_t(nBoxWalls));
+    for (int k = 0; k < nBoxWalls; ++k)
+    {
+        const BoxWall b = BoxWall(k);
+        const Wall& W = box[wallIndex(b)];
+        const int axis = k/2;
+        CHECK(norm(W.normal - boxWallNormal(b)) == 0.0);
+        // The normal points into the box, from its own side
+        CHECK(dot(W.normal, Vec3{0.6, 1.2, 1.8} - W.point) > 0.0);
+        // The area spans the other two axes' walls (offset by the two)
+        const int a = (axis + 1) % 3;
+        CHECK(W.spanA[0] == 2 + int(wallIndex(lowerWall(a))));
+        CHECK(W.spanA[1] == 2 + int(wallIndex(upperWall(a))));
+    }
+    CHECK(std::string(boxWallName(BoxWall::zMax)) == "zMax");
+    CHECK(wallIndex(BoxWall::yMin) == 2);
+
+    Vec3 lo, hi;
+    boxWallBounds(box, lo, hi);
+    CHECK(norm(lo - pk.lo) == 0.0);
+    CHECK(norm(hi - pk.hi) == 0.0);
+    CHECK_THROWS_AS(boxWallBounds(std::vector<Wall>(5), lo, hi),
+                    std::invalid_argument);
 }

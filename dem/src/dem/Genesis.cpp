@@ -28,13 +28,11 @@ double secondsSince(Clock::time_point t0)
 //- The box of the first six walls (dem::addPacking's order)
 void wallBox(const World& world, Vec3& lo, Vec3& hi)
 {
-    const std::vector<Wall>& W = world.walls();
-    if (W.size() < 6)
+    if (world.walls().size() < std::size_t(nBoxWalls))
     {
         throw std::invalid_argument("dem::genesis: the world has no box walls");
     }
-    lo = Vec3{W[0].point.x, W[2].point.y, W[4].point.z};
-    hi = Vec3{W[1].point.x, W[3].point.y, W[5].point.z};
+    boxWallBounds(world.walls(), lo, hi);
 }
 
 double pairNormalStiffness(const World& world, std::int32_t i, std::int32_t j)

@@ -43,21 +43,16 @@ struct Box
 Box sampleBox(const World& w)
 {
     const std::vector<Wall>& W = w.walls();
-    const Vec3 normals[6] =
+    bool walls = W.size() >= std::size_t(nBoxWalls);
+    for (int k = 0; walls && k < nBoxWalls; ++k)
     {
-        {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}
-    };
-    bool walls = W.size() >= 6;
-    for (int k = 0; walls && k < 6; ++k)
-    {
-        walls = norm(W[k].normal - normals[k]) < 1e-9;
+        walls = norm(W[k].normal - boxWallNormal(BoxWall(k))) < 1e-9;
     }
     Box b;
     b.walls = walls;
     if (walls)
     {
-        b.lo = Vec3{W[0].point.x, W[2].point.y, W[4].point.z};
-        b.hi = Vec3{W[1].point.x, W[3].point.y, W[5].point.z};
+        boxWallBounds(W, b.lo, b.hi);
         if (b.hi.x > b.lo.x && b.hi.y > b.lo.y && b.hi.z > b.lo.z)
         {
             return b;

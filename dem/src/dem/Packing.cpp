@@ -242,22 +242,21 @@ void addPacking
     }
     const std::int32_t base = std::int32_t(world.walls().size());
     const Vec3 lo = packing.lo, hi = packing.hi;
-    const Vec3 normals[6] =
+    for (int k = 0; k < nBoxWalls; ++k)
     {
-        {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}
-    };
-    for (int k = 0; k < 6; ++k)
-    {
-        Wall W;
-        W.point = (k % 2 == 0) ? lo : hi;
-        W.normal = normals[k];
-        W.friction = wallFriction;
+        const BoxWall which = BoxWall(k);
         const int axis = k/2;
+        Wall W;
+        W.point = which == lowerWall(axis) ? lo : hi;
+        W.normal = boxWallNormal(which);
+        W.friction = wallFriction;
+        // The loaded area: the distances between the walls across the
+        // other two axes
         const int a = (axis + 1) % 3, b = (axis + 2) % 3;
-        W.spanA[0] = base + 2*a;
-        W.spanA[1] = base + 2*a + 1;
-        W.spanB[0] = base + 2*b;
-        W.spanB[1] = base + 2*b + 1;
+        W.spanA[0] = base + int(wallIndex(lowerWall(a)));
+        W.spanA[1] = base + int(wallIndex(upperWall(a)));
+        W.spanB[0] = base + int(wallIndex(lowerWall(b)));
+        W.spanB[1] = base + int(wallIndex(upperWall(b)));
         world.addWall(W);
     }
 }

@@ -11,6 +11,10 @@
 
 #include "dem/Vec3.hpp"
 
+#include <cstddef>
+#include <stdexcept>
+#include <vector>
+
 namespace dem
 {
 
@@ -43,6 +47,56 @@ struct Wall
     double stiffness = 0.0;     //!< sum of contact kn [N/m]
     double stress = 0.0;        //!< normalForce/area [Pa]
 };
+
+//- The six walls of a box sample, in the order dem::addPacking adds them
+//  (the first six walls of a generated sample): wall k's normal is along
+//  axis k/2, into the sample, from the lower side for even k
+enum class BoxWall : int { xMin = 0, xMax, yMin, yMax, zMin, zMax };
+
+constexpr int nBoxWalls = 6;
+
+//- Index of a box wall in World::walls() (the box's own walls first)
+constexpr std::size_t wallIndex(BoxWall w) { return std::size_t(w); }
+
+//- The lower (upper) box wall across axis 0, 1, 2
+constexpr BoxWall lowerWall(int axis) { return BoxWall(2*axis); }
+constexpr BoxWall upperWall(int axis) { return BoxWall(2*axis + 1); }
+
+inline const char* boxWallName(BoxWall w)
+{
+    static const char* const names[nBoxWalls] =
+    {
+        "xMin", "xMax", "yMin", "yMax", "zMin", "zMax"
+    };
+    return names[int(w)];
+}
+
+//- The inward unit normal of a box wall
+inline Vec3 boxWallNormal(BoxWall w)
+{
+    Vec3 n{0, 0, 0};
+    const double s = int(w) % 2 == 0 ? 1.0 : -1.0;
+    switch (int(w)/2)
+    {
+        case 0: n.x = s; break;
+        case 1: n.y = s; break;
+        default: n.z = s; break;
+    }
+    return n;
+}
+
+//- The box [lo, hi] that the first six walls bound (the points of xMin,
+//  yMin, zMin and of xMax, yMax, zMax); throws with fewer than six walls
+inline void boxWallBounds(const std::vector<Wall>& walls, Vec3& lo, Vec3& hi)
+{
+    if (walls.size() < std::size_t(nBoxWalls))
+    {
+        throw std::invalid_argument("dem: fewer than six walls, no box");
+    }
+    const auto point = [&](BoxWall w) { return walls[wallIndex(w)].point; };
+    lo = Vec3{point(BoxWall::xMin).x, point(BoxWall::yMin).y, point(BoxWall::zMin).z};
+    hi = Vec3{point(BoxWall::xMax).x, point(BoxWall::yMax).y, point(BoxWall::zMax).z};
+}
 
 //- A symmetry plane: particles that touch it keep zero velocity along its
 //  normal and zero spin about in-plane axes (mirror symmetry of a particle

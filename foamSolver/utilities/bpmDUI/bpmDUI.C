@@ -212,10 +212,10 @@ int main(int argc, char *argv[])
             << nl;
 
         const auto& W = world.walls();
-        if (W.size() >= 6)
+        if (W.size() >= std::size_t(dem::nBoxWalls))
         {
-            const dem::Vec3 lo{W[0].point.x, W[2].point.y, W[4].point.z};
-            const dem::Vec3 hi{W[1].point.x, W[3].point.y, W[5].point.z};
+            dem::Vec3 lo, hi;
+            dem::boxWallBounds(W, lo, hi);
             x0 = lo;
             L = std::max(hi.x - lo.x, std::max(hi.y - lo.y, hi.z - lo.z));
             haveBox = true;
