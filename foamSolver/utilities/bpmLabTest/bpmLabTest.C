@@ -400,6 +400,14 @@ int main(int argc, char *argv[])
 
     if (!isFile(samplePath))
     {
+        if (labTestProperties.found("sample"))
+        {
+            FatalIOErrorInFunction(labTestProperties)
+                << "Entry 'sample' in " << labTestProperties.objectPath()
+                << ": the sample file " << samplePath << " does not exist"
+                << " (bpmGenerateSample writes constant/sample.h5)" << nl
+                << exit(FatalIOError);
+        }
         FatalErrorInFunction
             << "The sample file " << samplePath << " does not exist"
             << " (bpmGenerateSample writes constant/sample.h5)" << nl
