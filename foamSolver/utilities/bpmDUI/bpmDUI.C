@@ -58,6 +58,7 @@ Usage
 #include "dem/World.hpp"
 #include "dem/analysis/Dui.hpp"
 #include "dem/io/StateFile.hpp"
+#include "demFiles.H"
 
 #include <cstdlib>
 #include <sstream>
@@ -66,71 +67,6 @@ Usage
 
 using namespace Foam;
 
-namespace
-{
-
-//- Read x,y,z rows; a malformed row stops with the file and line number
-std::vector<dem::Vec3> readPoints(const fileName& file)
-{
-    std::ifstream is(file);
-    if (!is.good())
-    {
-        FatalErrorInFunction
-            << "Cannot open the points file " << file << exit(FatalError);
-    }
-    std::vector<dem::Vec3> points;
-    std::string line;
-    label lineNo = 0;
-    while (std::getline(is, line))
-    {
-        ++lineNo;
-        for (char& c : line)
-        {
-            if (c == ',' || c == ';' || c == '\t')
-            {
-                c = ' ';
-            }
-        }
-        const auto hash = line.find('#');
-        if (hash != std::string::npos)
-        {
-            line.erase(hash);
-        }
-        std::istringstream ls(line);
-        double v[3];
-        if (!(ls >> v[0]))
-        {
-            ls.clear();
-            std::string word;
-            if (ls >> word && !(lineNo == 1 && points.empty()))
-            {
-                FatalErrorInFunction
-                    << "File " << file << ", line " << lineNo
-                    << ": expected three numbers x y z, found '" << word
-                    << "'" << exit(FatalError);
-            }
-            continue;   // blank, comment or header
-        }
-        if (!(ls >> v[1] >> v[2]))
-        {
-            FatalErrorInFunction
-                << "File " << file << ", line " << lineNo
-                << ": expected three numbers x y z" << exit(FatalError);
-        }
-        std::string rest;
-        if (ls >> rest)
-        {
-            FatalErrorInFunction
-                << "File " << file << ", line " << lineNo
-                << ": more than three values ('" << rest << "')"
-                << exit(FatalError);
-        }
-        points.push_back({v[0], v[1], v[2]});
-    }
-    return points;
-}
-
-} // End anonymous namespace
 
 
 int main(int argc, char *argv[])
@@ -178,7 +114,7 @@ int main(int argc, char *argv[])
     if (args.found("points"))
     {
         const fileName file = args.get<fileName>("points");
-        points = readPoints(file.isAbsolute() ? file : caseDir/file);
+        points = bpm::readPointsCsv(file.isAbsolute() ? file : caseDir/file);
         Info<< "Points: " << label(points.size()) << " from " << file << nl;
     }
     else
@@ -191,19 +127,8 @@ int main(int argc, char *argv[])
         {
             file = caseDir/file;
         }
-        dem::World world
-        (
-            dem::ContactParameters{}, dem::BondParameters{},
-            dem::IntegrationParameters{}
-        );
-        try
-        {
-            dem::io::readState(world, file);
-        }
-        catch (const std::exception& e)
-        {
-            FatalErrorInFunction << e.what() << exit(FatalError);
-        }
+        dem::World world(bpm::emptyDemWorld());
+        bpm::readDemState(world, file);
         for (const dem::BreakEvent& b : world.breaks())
         {
             points.push_back(b.centre);

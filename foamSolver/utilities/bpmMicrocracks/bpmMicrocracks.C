@@ -51,6 +51,7 @@ Usage
 
 #include "demDictionaryReaders.H"
 #include "microcrackDictionaryReaders.H"
+#include "demFiles.H"
 
 #include "dem/Microcracks.hpp"
 #include "dem/World.hpp"
@@ -101,19 +102,8 @@ int main(int argc, char *argv[])
         statePath = runTime.globalPath()/statePath;
     }
 
-    dem::World world
-    (
-        dem::ContactParameters{}, dem::BondParameters{},
-        dem::IntegrationParameters{}
-    );
-    try
-    {
-        dem::io::readState(world, statePath);
-    }
-    catch (const std::exception& e)
-    {
-        FatalErrorInFunction << e.what() << exit(FatalError);
-    }
+    dem::World world(bpm::emptyDemWorld());
+    bpm::readDemState(world, statePath);
     const label nBonds0 = label(world.nBonds());
 
     const bpm::microcrackSettings settings = bpm::readMicrocrackSettings(dict);

@@ -91,6 +91,7 @@ Usage
 
 #include "dem/World.hpp"
 #include "dem/io/StateFile.hpp"
+#include "demFiles.H"
 
 #include <cmath>
 #include <cstdint>
@@ -141,32 +142,6 @@ DynamicList<Write> findWrites(const fileName& root)
 }
 
 
-//- A World holding the state of file
-void readWorld(dem::World& world, const fileName& file)
-{
-    try
-    {
-        dem::io::readState(world, file);
-    }
-    catch (const std::exception& e)
-    {
-        FatalErrorInFunction
-            << "Cannot read the DEM state " << file << ": " << e.what()
-            << exit(FatalError);
-    }
-}
-
-
-dem::World emptyWorld()
-{
-    return dem::World
-    (
-        dem::ContactParameters{}, dem::BondParameters{},
-        dem::IntegrationParameters{}
-    );
-}
-
-
 //- Read a lagrangian field file (ascii or binary, OpenFOAM header)
 template<class Type>
 bool readCloudField(const Time& runTime, const fileName& file, List<Type>& v)
@@ -193,48 +168,6 @@ bool readCloudField(const Time& runTime, const fileName& file, List<Type>& v)
             << "Cannot read the list of " << file << exit(FatalIOError);
     }
     return true;
-}
-
-
-//- The natural microcracks: x,y,z rows of a CSV (a header line allowed)
-std::vector<dem::Vec3> readMicrocracks(const fileName& file)
-{
-    std::ifstream is(file);
-    if (!is.good())
-    {
-        FatalErrorInFunction
-            << "Cannot open the microcracks file " << file
-            << exit(FatalError);
-    }
-    std::vector<dem::Vec3> points;
-    std::string line;
-    label lineNo = 0;
-    while (std::getline(is, line))
-    {
-        ++lineNo;
-        for (char& c : line)
-        {
-            if (c == ',')
-            {
-                c = ' ';
-            }
-        }
-        std::istringstream ls(line);
-        double x, y, z;
-        std::string rest;
-        if (!(ls >> x >> y >> z) || (ls >> rest))
-        {
-            if (lineNo == 1)
-            {
-                continue;   // the header x,y,z
-            }
-            FatalErrorInFunction
-                << "File " << file << ", line " << lineNo
-                << ": expected three numbers x,y,z" << exit(FatalError);
-        }
-        points.push_back({x, y, z});
-    }
-    return points;
 }
 
 
@@ -537,8 +470,8 @@ int main(int argc, char *argv[])
     // ---- the breaks of the last complete write -----------------------------
 
     const Write& last = writes.last();
-    dem::World lastWorld(emptyWorld());
-    readWorld(lastWorld, last.dir/"uniform"/"dem.h5");
+    dem::World lastWorld(bpm::emptyDemWorld());
+    bpm::readDemState(lastWorld, last.dir/"uniform"/"dem.h5");
     const std::vector<dem::BreakEvent>& events = lastWorld.breaks();
     const label nBreaks = label(events.size());
 
@@ -619,7 +552,7 @@ int main(int argc, char *argv[])
         }
         if (args.found("microcracks") || isFile(file))
         {
-            microcracks = readMicrocracks(file);
+            microcracks = bpm::readPointsCsv(file);
             Info<< "Natural microcracks: " << label(microcracks.size())
                 << " deleted bonds from " << file << nl;
         }
@@ -758,8 +691,8 @@ int main(int argc, char *argv[])
             }
             const fileName ref =
                 isFile(sample) ? sample : writes.first().dir/"uniform"/"dem.h5";
-            dem::World w0(emptyWorld());
-            readWorld(w0, ref);
+            dem::World w0(bpm::emptyDemWorld());
+            bpm::readDemState(w0, ref);
             Info<< "Displacements from " << ref << nl;
             const dem::Particles& P = w0.particles();
             for (std::size_t i = 0; i < P.size(); ++i)
@@ -777,8 +710,8 @@ int main(int argc, char *argv[])
         forAll(chosen, k)
         {
             const Write& w = writes[chosen[k]];
-            dem::World world(emptyWorld());
-            readWorld(world, w.dir/"uniform"/"dem.h5");
+            dem::World world(bpm::emptyDemWorld());
+            bpm::readDemState(world, w.dir/"uniform"/"dem.h5");
             const dem::Particles& P = world.particles();
             const std::size_t np = P.size();
 
