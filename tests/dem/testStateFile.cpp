@@ -186,6 +186,50 @@ TEST_CASE("state file: the strength mechanisms' parameters and rolling "
 }
 
 
+TEST_CASE("World::state and restore: a copy carries on bit for bit, and an "
+          "inconsistent state is refused with the world unchanged",
+          "[unit][state]")
+{
+    const std::uint64_t N = 800, M = 800;
+    World a = loadedBox(nullptr, 0.2);
+    a.run(N);
+    World c(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+    c.restore(a.state());
+    CHECK(c.stepCount() == N);
+    a.run(M);
+    c.run(M);
+    const auto sa = snapshot(a), sc = snapshot(c);
+    REQUIRE(a.breaks().size() > 0);
+    REQUIRE(sa.size() == sc.size());
+    CHECK(std::memcmp(sa.data(), sc.data(), sa.size()*sizeof(double)) == 0);
+
+    // Each of these leaves c as it was
+    const auto refused = [&](void (*spoil)(WorldState&), const char* what)
+    {
+        WorldState s = c.state();
+        spoil(s);
+        CHECK_THROWS_WITH(c.restore(std::move(s)), Catch::Contains(what));
+    };
+    refused([](WorldState& s) { s.particles.mass.pop_back(); },
+            "particle array mass has");
+    refused([](WorldState& s) { s.particles.fixity.push_back(0); },
+            "particle array fixity has");
+    refused([](WorldState& s) { s.bonds.front().j = 1 << 30; },
+            "bond particle index");
+    refused([](WorldState& s) { s.pairs.back().bond = 1 << 30; },
+            "pair bond index");
+    refused([](WorldState& s) { s.wallPairs.front().wall = 6; },
+            "wall-pair wall index");
+    refused([](WorldState& s) { s.rolling.pop_back(); },
+            "rolling moments");
+    refused([](WorldState& s) { s.contact.modulus = -1; },
+            "modulus");
+    const auto sc2 = snapshot(c);
+    REQUIRE(sc2.size() == sc.size());
+    CHECK(std::memcmp(sc2.data(), sc.data(), sc.size()*sizeof(double)) == 0);
+}
+
+
 TEST_CASE("state file: missing, corrupt and truncated files fail cleanly",
           "[unit][state][errors]")
 {

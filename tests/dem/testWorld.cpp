@@ -6,9 +6,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cmath>
 #include <cstring>
+#include <string>
 
 using namespace dem;
 
@@ -332,6 +334,98 @@ TEST_CASE("removing particles keeps the rest, their bonds and history",
     // And it runs on
     world.run(50);
     CHECK(world.particles().size() == n0 - drop.size());
+}
+
+
+TEST_CASE("every per-particle array follows its particle through removal "
+          "and re-sorting", "[unit][remove]")
+{
+    // Particles::forEachArray is the list that removal, re-sorting and the
+    // state file use. Give each particle values of its own in the arrays
+    // that initialise() does not recompute, remove some, re-sort, and find
+    // every value back with its id.
+    const Packing pk = smallBox(6);
+    World world = bondedBox(pk, 6);
+    world.integration().sortInterval = 1;
+    Particles& P = world.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        const double t = double(P.id[i]);
+        P.fluidForce[i] = {t, -t, 2*t};
+        P.fluidMoment[i] = {3*t, t, -t};
+        P.kn[i] = 1e5 + t;
+        P.ks[i] = 2e5 + t;
+        P.w[i] = {1e-3*t, 0, 0};
+    }
+    // Per id: the bytes of every array but f and m (initialise recomputes
+    // the forces)
+    const auto rows = [](const World& w)
+    {
+        const Particles& Q = w.particles();
+        std::vector<std::pair<std::int64_t, std::string>> r(Q.size());
+        for (std::size_t i = 0; i < Q.size(); ++i)
+        {
+            r[i].first = Q.id[i];
+            Q.forEachArray
+            (
+                [&](const char* name, const auto& a)
+                {
+                    if (std::strcmp(name, "f") && std::strcmp(name, "m"))
+                    {
+                        r[i].second.append
+                        (
+                            reinterpret_cast<const char*>(&a[i]), sizeof(a[i])
+                        );
+                    }
+                }
+            );
+        }
+        std::sort(r.begin(), r.end());
+        return r;
+    };
+    std::vector<std::int32_t> drop;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        if (P.id[i] % 5 == 0)
+        {
+            drop.push_back(std::int32_t(i));
+        }
+    }
+    auto expected = rows(world);
+    expected.erase
+    (
+        std::remove_if
+        (
+            expected.begin(), expected.end(),
+            [](const auto& r) { return r.first % 5 == 0; }
+        ),
+        expected.end()
+    );
+    std::vector<std::int64_t> order0(P.id.begin(), P.id.end());
+    world.removeParticles(drop);
+    order0.erase
+    (
+        std::remove_if
+        (
+            order0.begin(), order0.end(),
+            [](std::int64_t id) { return id % 5 == 0; }
+        ),
+        order0.end()
+    );
+    world.initialise();   // rebuild, re-sort (sortInterval 1)
+    const std::vector<std::int64_t> order1
+    (
+        world.particles().id.begin(), world.particles().id.end()
+    );
+    CHECK(order1 != order0);   // the re-sort moved particles
+    const auto found = rows(world);
+    REQUIRE(found.size() == expected.size());
+    std::size_t same = 0;
+    for (std::size_t k = 0; k < found.size(); ++k)
+    {
+        same += found[k] == expected[k];
+    }
+    CHECK(same == found.size());
 }
 
 

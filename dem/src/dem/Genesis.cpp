@@ -35,32 +35,6 @@ void wallBox(const World& world, Vec3& lo, Vec3& hi)
     boxWallBounds(world.walls(), lo, hi);
 }
 
-double pairNormalStiffness(const World& world, std::int32_t i, std::int32_t j)
-{
-    const Particles& P = world.particles();
-    if (world.contactParameters().stiffness == ContactParameters::Stiffness::series)
-    {
-        return models::seriesStiffness(P.kn[i], P.kn[j]);
-    }
-    return models::contactNormalStiffness
-    (
-        P.radius[i], P.radius[j], world.contactParameters().modulus
-    );
-}
-
-double wallNormalStiffness(const World& world, std::int32_t i)
-{
-    const Particles& P = world.particles();
-    if (world.contactParameters().stiffness == ContactParameters::Stiffness::series)
-    {
-        return P.kn[i];
-    }
-    return models::contactNormalStiffness
-    (
-        P.radius[i], P.radius[i], world.contactParameters().modulus
-    );
-}
-
 //- Sum of |F_n| l over contacts, and the number and force sum of contacts
 struct ContactSums
 {
@@ -74,6 +48,7 @@ ContactSums contactSums(const World& world)
     const Particles& P = world.particles();
     const std::vector<models::Bond>& bonds = world.bonds();
     ContactSums s;
+    const models::ContactStiffness stiffness = world.contactStiffness();
     for (const Pair& c : world.pairs())
     {
         const double l = norm(P.x[c.j] - P.x[c.i]);
@@ -81,7 +56,7 @@ ContactSums contactSums(const World& world)
         double fn = 0.0;
         if (gap < 0.0)
         {
-            fn = -pairNormalStiffness(world, c.i, c.j)*gap;
+            fn = -stiffness.pair(c.i, c.j).kn*gap;
         }
         if (c.bond >= 0 && bonds[c.bond].alive)
         {
@@ -101,7 +76,7 @@ ContactSums contactSums(const World& world)
             const double gap = dot(P.x[i] - W.point, W.normal) - P.radius[i];
             if (gap < 0.0)
             {
-                const double fn = -wallNormalStiffness(world, std::int32_t(i))*gap;
+                const double fn = -stiffness.wall(std::int32_t(i)).kn*gap;
                 s.fl += fn*(P.radius[i] + 0.5*gap);
                 s.fSum += fn;
                 ++s.n;

@@ -575,8 +575,7 @@ double fitLine
 double labForceRatio(const World& w)
 {
     const Particles& P = w.particles();
-    const ContactParameters& cp = w.contactParameters();
-    const bool series = cp.stiffness == ContactParameters::Stiffness::series;
+    const models::ContactStiffness stiffness = w.contactStiffness();
     const std::vector<models::Bond>& bonds = w.bonds();
     double fSum = 0.0;
     std::size_t nc = 0;
@@ -588,13 +587,7 @@ double labForceRatio(const World& w)
         bool carries = false;
         if (gap < 0.0)
         {
-            const double kn = series
-                ? models::seriesStiffness(P.kn[c.i], P.kn[c.j])
-                : models::contactNormalStiffness
-                  (
-                      P.radius[c.i], P.radius[c.j], cp.modulus
-                  );
-            f -= kn*gap;
+            f -= stiffness.pair(c.i, c.j).kn*gap;
             carries = true;
         }
         if (c.bond >= 0 && bonds[c.bond].alive)

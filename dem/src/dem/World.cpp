@@ -47,6 +47,14 @@ void permute(std::vector<T>& a, const std::vector<std::int32_t>& order)
     a.swap(b);
 }
 
+// Particles::forEachArray must name every array: a new one changes this
+static_assert
+(
+    sizeof(Particles) == 16*sizeof(std::vector<double>),
+    "a per-particle array was added to dem::Particles: add it to"
+    " Particles::forEachArray and update this count"
+);
+
 } // namespace
 
 
@@ -434,11 +442,8 @@ std::size_t World::removeParticles(const std::vector<std::int32_t>& indices)
         }
         a.resize(k);
     };
-    compact(p_.x); compact(p_.v); compact(p_.w); compact(p_.f); compact(p_.m);
-    compact(p_.fluidForce); compact(p_.fluidMoment); compact(p_.radius);
-    compact(p_.mass); compact(p_.invMass); compact(p_.invInertia);
-    compact(p_.kn); compact(p_.ks); compact(p_.fixity); compact(p_.symmetry);
-    compact(p_.id); compact(x0_);
+    p_.forEachArray([&](const char*, auto& a) { compact(a); });
+    compact(x0_);
 
     // The index map is monotone, so (i, j) order is preserved
     auto gone = [&](std::int32_t i, std::int32_t j)
@@ -577,22 +582,10 @@ void World::reorder()
         newIndex[order[k]] = std::int32_t(k);
     }
 
-    permute(p_.x, order);
-    permute(p_.v, order);
-    permute(p_.w, order);
-    permute(p_.f, order);
-    permute(p_.m, order);
-    permute(p_.fluidForce, order);
-    permute(p_.fluidMoment, order);
-    permute(p_.radius, order);
-    permute(p_.mass, order);
-    permute(p_.invMass, order);
-    permute(p_.invInertia, order);
-    permute(p_.kn, order);
-    permute(p_.ks, order);
-    permute(p_.fixity, order);
-    permute(p_.symmetry, order);
-    permute(p_.id, order);
+    p_.forEachArray
+    (
+        [&](const char*, auto& a) { permute(a, order); }
+    );
 
     // Remap interactions; swapping A and B reverses the normal, so the
     // stored shear force and bending moment (acting on B) change sign
@@ -850,22 +843,13 @@ void World::computeTimeStep()
         return;
     }
     const std::size_t n = p_.size();
-    const bool series = contact_.stiffness == ContactParameters::Stiffness::series;
+    const models::ContactStiffness stiffness = contactStiffness();
     std::vector<double> kt(n, 0.0), kr(n, 0.0);
     for (const Pair& c : pairs_)
     {
         const double Ri = p_.radius[c.i], Rj = p_.radius[c.j];
-        double kn, ks;
-        if (series)
-        {
-            kn = models::seriesStiffness(p_.kn[c.i], p_.kn[c.j]);
-            ks = models::seriesStiffness(p_.ks[c.i], p_.ks[c.j]);
-        }
-        else
-        {
-            kn = models::contactNormalStiffness(Ri, Rj, contact_.modulus);
-            ks = kn/contact_.stiffnessRatio;
-        }
+        const auto [kn, ks] =
+            stiffness.pair<models::ShearRatio::divide>(c.i, c.j);
         double ti = kn, tj = kn;
         double ri = ks*Ri*Ri, rj = ks*Rj*Rj;
         if (contact_.rollingFriction > 0)
@@ -890,9 +874,7 @@ void World::computeTimeStep()
     for (const WallPair& c : wallPairs_)
     {
         const double R = p_.radius[c.p];
-        const double kn = series
-            ? p_.kn[c.p] : models::contactNormalStiffness(R, R, contact_.modulus);
-        const double ks = series ? p_.ks[c.p] : kn/contact_.stiffnessRatio;
+        const auto [kn, ks] = stiffness.wall(c.p);
         kt[c.p] += kn;
         kr[c.p] += ks*R*R;
     }
@@ -902,9 +884,7 @@ void World::computeTimeStep()
     {
         const double R = p_.radius[i];
         // A free particle may meet a neighbour next step: assume one contact
-        const double kSelf = series
-            ? 0.5*p_.kn[i] : models::contactNormalStiffness(R, R, contact_.modulus);
-        const double ksSelf = series ? 0.5*p_.ks[i] : kSelf/contact_.stiffnessRatio;
+        const auto [kSelf, ksSelf] = stiffness.likePair(std::int32_t(i));
         kt[i] = std::max(kt[i], kSelf);
         kr[i] = std::max(kr[i], ksSelf*R*R);
         const double I = 0.4*p_.mass[i]*R*R;
@@ -985,10 +965,8 @@ void World::pairForces(double dt)
     const double* __restrict R = p_.radius.data();
     Vec3* __restrict f = p_.f.data();
     Vec3* __restrict m = p_.m.data();
-    const double Ec = contact_.modulus;
-    const double ksRatio = 1.0/contact_.stiffnessRatio;
+    const models::ContactStiffness stiffness = contactStiffness();
     const double mu = contact_.friction;
-    const bool series = contact_.stiffness == ContactParameters::Stiffness::series;
     const double beta = bond_.momentFactor;
     const double muR = contact_.rollingFriction;
     Vec3* __restrict mr = Rolling ? rolling_.data() : nullptr;
@@ -1025,17 +1003,7 @@ void World::pairForces(double dt)
         Vec3 M{0, 0, 0};
         if (k.gap < 0.0)
         {
-            double kn, ks;
-            if (series)
-            {
-                kn = models::seriesStiffness(p_.kn[i], p_.kn[j]);
-                ks = models::seriesStiffness(p_.ks[i], p_.ks[j]);
-            }
-            else
-            {
-                kn = models::contactNormalStiffness(R[i], R[j], Ec);
-                ks = kn*ksRatio;
-            }
+            const auto [kn, ks] = stiffness.pair(i, j);
             F = models::linearContactForce(k, kn, ks, mu, dt, c.fs);
             if (Rolling && c.bond < 0)
             {
@@ -1110,7 +1078,7 @@ void World::wallForces(double dt)
         W.normalForce = 0.0;
         W.stiffness = 0.0;
     }
-    const bool series = contact_.stiffness == ContactParameters::Stiffness::series;
+    const models::ContactStiffness stiffness = contactStiffness();
     for (WallPair& c : wallPairs_)
     {
         Wall& W = walls_[c.wall];
@@ -1131,9 +1099,7 @@ void World::wallForces(double dt)
         k.vn = dot(vrel, k.n);
         k.vt = vrel - k.vn*k.n;
         k.spin = 0.5*dot(p_.w[i], k.n);
-        const double kn = series
-            ? p_.kn[i] : models::contactNormalStiffness(R, R, contact_.modulus);
-        const double ks = series ? p_.ks[i] : kn/contact_.stiffnessRatio;
+        const auto [kn, ks] = stiffness.wall(i);
         const Vec3 F = models::linearContactForce(k, kn, ks, W.friction, dt, c.fs);
         p_.f[i] -= F;
         p_.m[i] -= cross(k.armA, F);
@@ -1320,9 +1286,11 @@ double World::kineticEnergy() const
 
 const WorldStatistics& World::statistics() const
 {
-    const std::size_t n = p_.size();
-    std::size_t b = n*(7*sizeof(Vec3) + 6*sizeof(double) + 2 + 8)
-                  + x0_.capacity()*sizeof(Vec3);
+    std::size_t b = x0_.capacity()*sizeof(Vec3);
+    p_.forEachArray
+    (
+        [&](const char*, const auto& a) { b += a.capacity()*sizeof(a[0]); }
+    );
     b += pairs_.capacity()*sizeof(Pair) + scratchPairs_.capacity()*sizeof(Pair)
        + keys_.capacity()*8
        + bonds_.capacity()*sizeof(models::Bond)
@@ -1343,6 +1311,135 @@ std::int32_t World::indexOf(std::int64_t id) const
         }
     }
     return -1;
+}
+
+StepCounters World::counters() const
+{
+    StepCounters c;
+    c.time = time_;
+    c.timeStep = dt_;
+    c.eventPressure = eventPressure_;
+    c.skin = skin_;
+    c.maxDisplacement2 = maxDisplacement2_;
+    c.wallDisplacement = wallDisplacement_;
+    c.nextId = nextId_;
+    c.nBonds = nBonds_;
+    c.nDensityScaled = nScaled_;
+    c.steps = stats_.steps;
+    c.rebuilds = stats_.rebuilds;
+    c.valid = valid_;
+    c.sorted = sorted_;
+    return c;
+}
+
+
+WorldState World::state() const
+{
+    WorldState s;
+    s.contact = contact_;
+    s.bond = bond_;
+    s.integration = integration_;
+    s.rng = random_.state();
+    s.particles = p_;
+    s.rebuildPositions = x0_;
+    s.pairs = pairs_;
+    s.rolling = rolling_;
+    s.bonds = bonds_;
+    s.walls = walls_;
+    s.rebuildWallPoints = wallPoint0_;
+    s.wallPairs = wallPairs_;
+    s.symmetryPlanes = symmetryPlanes_;
+    s.breaks = breaks_;
+    s.counters = counters();
+    return s;
+}
+
+
+void World::restore(WorldState&& s)
+{
+    const auto fail = [](const std::string& what)
+    {
+        throw std::invalid_argument("dem::World::restore: " + what);
+    };
+    const std::size_t np = s.particles.size();
+    s.particles.forEachArray
+    (
+        [&](const char* name, const auto& a)
+        {
+            if (a.size() != np)
+            {
+                fail
+                (
+                    std::string("particle array ") + name + " has "
+                  + std::to_string(a.size()) + " rows, not "
+                  + std::to_string(np)
+                );
+            }
+        }
+    );
+    if (s.counters.valid && s.rebuildPositions.size() != np)
+    {
+        fail("the rebuild positions are not one per particle");
+    }
+    const auto inRange = [&](std::int64_t k, std::size_t n, const char* what)
+    {
+        if (k < 0 || std::uint64_t(k) >= n)
+        {
+            fail(std::string(what) + " index " + std::to_string(k) + " out of range");
+        }
+    };
+    for (const models::Bond& b : s.bonds)
+    {
+        inRange(b.i, np, "bond particle");
+        inRange(b.j, np, "bond particle");
+    }
+    for (const Pair& c : s.pairs)
+    {
+        inRange(c.i, np, "pair particle");
+        inRange(c.j, np, "pair particle");
+        if (c.bond >= 0)
+        {
+            inRange(c.bond, s.bonds.size(), "pair bond");
+        }
+    }
+    if (!s.rolling.empty() && s.rolling.size() != s.pairs.size())
+    {
+        fail("the rolling moments are not one per pair");
+    }
+    for (const WallPair& c : s.wallPairs)
+    {
+        inRange(c.p, np, "wall-pair particle");
+        inRange(c.wall, s.walls.size(), "wall-pair wall");
+    }
+
+    // A fresh world checks the parameters; nothing here changes on a throw
+    World n(s.contact, s.bond, s.integration);
+    n.random_.setState(s.rng);
+    n.p_ = std::move(s.particles);
+    n.x0_ = std::move(s.rebuildPositions);
+    n.pairs_ = std::move(s.pairs);
+    n.rolling_ = std::move(s.rolling);
+    n.bonds_ = std::move(s.bonds);
+    n.walls_ = std::move(s.walls);
+    n.wallPoint0_ = std::move(s.rebuildWallPoints);
+    n.wallPairs_ = std::move(s.wallPairs);
+    n.symmetryPlanes_ = std::move(s.symmetryPlanes);
+    n.breaks_ = std::move(s.breaks);
+    const StepCounters& c = s.counters;
+    n.time_ = c.time;
+    n.dt_ = c.timeStep;
+    n.eventPressure_ = c.eventPressure;
+    n.skin_ = c.skin;
+    n.maxDisplacement2_ = c.maxDisplacement2;
+    n.wallDisplacement_ = c.wallDisplacement;
+    n.nextId_ = c.nextId;
+    n.nBonds_ = c.nBonds;
+    n.nScaled_ = c.nDensityScaled;
+    n.stats_.steps = c.steps;
+    n.stats_.rebuilds = c.rebuilds;
+    n.valid_ = c.valid;
+    n.sorted_ = c.sorted;
+    *this = std::move(n);
 }
 
 } // namespace dem

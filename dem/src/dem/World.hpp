@@ -19,23 +19,17 @@
 #include "dem/Vec3.hpp"
 #include "dem/Wall.hpp"
 #include "dem/models/BondStrength.hpp"
+#include "dem/models/ContactStiffness.hpp"
 #include "dem/models/ParallelBond.hpp"
 #include "dem/neighbour/NeighbourSearch.hpp"
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace dem
 {
-
-class World;
-
-namespace io
-{
-void writeState(const World& world, const std::string& path);
-void readState(World& world, const std::string& path);
-}
 
 //- One bond failure (SPEC 2): where, when, how, between whom
 struct BreakEvent
@@ -63,6 +57,42 @@ struct Particles
     std::vector<std::int64_t> id;
 
     std::size_t size() const { return x.size(); }
+
+    //- Call f(name, array) for every per-particle array above, in this
+    //  order: the one list that re-sorting, removal and the state file use,
+    //  so that an array added here is carried by all of them
+    template<class F>
+    void forEachArray(F&& f)
+    {
+        forEach(*this, f);
+    }
+    template<class F>
+    void forEachArray(F&& f) const
+    {
+        forEach(*this, f);
+    }
+
+private:
+    template<class P, class F>
+    static void forEach(P& p, F& f)
+    {
+        f("id", p.id);
+        f("x", p.x);
+        f("v", p.v);
+        f("w", p.w);
+        f("f", p.f);
+        f("m", p.m);
+        f("fluidForce", p.fluidForce);
+        f("fluidMoment", p.fluidMoment);
+        f("radius", p.radius);
+        f("mass", p.mass);
+        f("invMass", p.invMass);
+        f("invInertia", p.invInertia);
+        f("kn", p.kn);
+        f("ks", p.ks);
+        f("fixity", p.fixity);
+        f("symmetry", p.symmetry);
+    }
 };
 
 //- A contact candidate: shear history and the pair's bond (or -1). The
@@ -90,6 +120,46 @@ struct WorldStatistics
     std::uint64_t rebuilds = 0;
     double neighbourSeconds = 0.0;
     std::size_t bytes = 0;
+};
+
+//- The step loop's scalars that a restart restores
+struct StepCounters
+{
+    double time = 0.0;              //!< [s]
+    double timeStep = 0.0;          //!< [s]
+    double eventPressure = 0.0;     //!< recorded with breaks [Pa]
+    double skin = 0.0;              //!< Verlet skin in use [m]
+    double maxDisplacement2 = 0.0;  //!< since the last rebuild [m^2]
+    double wallDisplacement = 0.0;  //!< since the last rebuild [m]
+    std::int64_t nextId = 0;        //!< id of the next particle added
+    std::size_t nBonds = 0;         //!< intact bonds
+    std::size_t nDensityScaled = 0;
+    std::uint64_t steps = 0;
+    std::uint64_t rebuilds = 0;
+    bool valid = false;             //!< neighbour lists and dt up to date
+    bool sorted = false;            //!< Morton order done
+};
+
+//- Everything a World is, as plain data: what the state file writes and
+//  World::restore takes back. The per-particle arrays are Particles'; the
+//  pair and wall-pair lists carry the contact history.
+struct WorldState
+{
+    ContactParameters contact;
+    BondParameters bond;
+    IntegrationParameters integration;
+    std::array<std::uint64_t, 4> rng{};
+    Particles particles;
+    std::vector<Vec3> rebuildPositions;   //!< x at the last rebuild
+    std::vector<Pair> pairs;              //!< sorted by (i, j)
+    std::vector<Vec3> rolling;            //!< per pair, or empty
+    std::vector<models::Bond> bonds;      //!< sorted by (i, j)
+    std::vector<Wall> walls;
+    std::vector<Vec3> rebuildWallPoints;  //!< wall points at the last rebuild
+    std::vector<WallPair> wallPairs;
+    std::vector<SymmetryPlane> symmetryPlanes;
+    std::vector<BreakEvent> breaks;
+    StepCounters counters;
 };
 
 class World
@@ -141,6 +211,15 @@ public:
     //  history and bond loads. Returns the number removed.
     std::size_t removeParticles(const std::vector<std::int32_t>& indices);
 
+    //- A copy of everything (restore(state()) leaves the world as it was)
+    WorldState state() const;
+
+    //- Replace everything by a saved state (the state file's reader).
+    //  Throws std::invalid_argument, leaving this world unchanged, when the
+    //  state is inconsistent: arrays of different lengths, an index out of
+    //  range, lists out of (i, j) order.
+    void restore(WorldState&& state);
+
     //- Build neighbour lists and the time step; called by step() if needed
     void initialise();
 
@@ -170,10 +249,22 @@ public:
         return symmetryPlanes_;
     }
     const ContactParameters& contactParameters() const { return contact_; }
+    //- kn, ks of the present particles' contacts (valid until particles
+    //  are added or removed)
+    models::ContactStiffness contactStiffness() const
+    {
+        return {contact_, p_.radius.data(), p_.kn.data(), p_.ks.data()};
+    }
     const BondParameters& bondParameters() const { return bond_; }
     IntegrationParameters& integration() { return integration_; }
     const IntegrationParameters& integration() const { return integration_; }
     Random& random() { return random_; }
+    const Random& random() const { return random_; }
+    const std::vector<WallPair>& wallPairs() const { return wallPairs_; }
+    //- Positions and wall points at the last neighbour-list rebuild
+    const std::vector<Vec3>& rebuildPositions() const { return x0_; }
+    const std::vector<Vec3>& rebuildWallPoints() const { return wallPoint0_; }
+    StepCounters counters() const;
 
     double time() const { return time_; }
     double timeStep() const { return dt_; }
@@ -190,10 +281,6 @@ public:
     std::int32_t indexOf(std::int64_t id) const;
 
 private:
-    // The state file reads and writes every member below
-    friend void io::writeState(const World&, const std::string&);
-    friend void io::readState(World&, const std::string&);
-
     //- sigma_c and c of a new bond, with the group-wise reduction over the
     //  radius range [rMin, rMax] (unused with one strength group)
     void drawStrengths

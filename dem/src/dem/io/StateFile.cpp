@@ -214,6 +214,17 @@ struct Reader
         return v;
     }
 
+    //- Read into a per-particle (or other) array of n rows
+    template<class T>
+    void into(const char* name, std::vector<T>& a, std::size_t n) const
+    {
+        a = get<T>(name, n);
+    }
+    void into(const char* name, std::vector<Vec3>& a, std::size_t n) const
+    {
+        a = vec(name, n);
+    }
+
     template<class T>
     T attr(const char* name) const
     {
@@ -285,33 +296,34 @@ void writeState(const World& w, const std::string& path)
             const Writer root{ctx, file, ""};
             root.attr("format", std::int32_t(0x44454d53));   // "DEMS"
             root.attr("version", std::int32_t(stateFileVersion));
-            root.attr("time", w.time_);
-            root.attr("timeStep", w.dt_);
-            root.attr("eventPressure", w.eventPressure_);
-            root.attr("nextId", w.nextId_);
-            root.attr("nBonds", std::int64_t(w.nBonds_));
-            root.attr("steps", std::uint64_t(w.stats_.steps));
-            root.attr("rebuilds", std::uint64_t(w.stats_.rebuilds));
-            root.attr("valid", w.valid_);
-            root.attr("sorted", w.sorted_);
-            root.attr("skin", w.skin_);
-            root.attr("maxDisplacement2", w.maxDisplacement2_);
-            root.attr("wallDisplacement", w.wallDisplacement_);
+            const StepCounters k = w.counters();
+            root.attr("time", k.time);
+            root.attr("timeStep", k.timeStep);
+            root.attr("eventPressure", k.eventPressure);
+            root.attr("nextId", k.nextId);
+            root.attr("nBonds", std::int64_t(k.nBonds));
+            root.attr("steps", std::uint64_t(k.steps));
+            root.attr("rebuilds", std::uint64_t(k.rebuilds));
+            root.attr("valid", k.valid);
+            root.attr("sorted", k.sorted);
+            root.attr("skin", k.skin);
+            root.attr("maxDisplacement2", k.maxDisplacement2);
+            root.attr("wallDisplacement", k.wallDisplacement);
             root.put("rngState", std::vector<std::uint64_t>
             (
-                w.random_.state().begin(), w.random_.state().end()
+                w.random().state().begin(), w.random().state().end()
             ));
 
             {
                 Handle g = makeGroup(ctx, file, "parameters");
                 const Writer p{ctx, g, "/parameters"};
-                const ContactParameters& c = w.contact_;
+                const ContactParameters& c = w.contactParameters();
                 p.attr("contactStiffness", std::int32_t(c.stiffness));
                 p.attr("contactModulus", c.modulus);
                 p.attr("contactStiffnessRatio", c.stiffnessRatio);
                 p.attr("contactFriction", c.friction);
                 p.attr("contactRollingFriction", c.rollingFriction);
-                const BondParameters& b = w.bond_;
+                const BondParameters& b = w.bondParameters();
                 p.attr("bondModulus", b.modulus);
                 p.attr("bondStiffnessRatio", b.stiffnessRatio);
                 p.attr("bondRadiusMultiplier", b.radiusMultiplier);
@@ -325,42 +337,29 @@ void writeState(const World& w, const std::string& path)
                 p.attr("bondMomentFactor", b.momentFactor);
                 p.attr("bondStrengthGroups", std::int32_t(b.strengthGroups));
                 p.attr("bondGroupReduction", b.groupReduction);
-                const IntegrationParameters& i = w.integration_;
+                const IntegrationParameters& i = w.integration();
                 p.attr("damping", i.damping);
                 p.attr("safety", i.safety);
                 p.attr("fixedTimeStep", i.timeStep);
                 p.attr("skin", i.skin);
                 p.attr("sortInterval", std::int32_t(i.sortInterval));
                 p.attr("densityScaling", i.densityScaling);
-                p.attr("nDensityScaled", std::int64_t(w.nScaled_));
+                p.attr("nDensityScaled", std::int64_t(k.nDensityScaled));
                 p.put("gravity", std::vector<Vec3>{i.gravity});
             }
             {
                 Handle g = makeGroup(ctx, file, "particles");
                 const Writer p{ctx, g, "/particles"};
-                const Particles& P = w.p_;
-                p.put("id", P.id);
-                p.put("x", P.x);
-                p.put("v", P.v);
-                p.put("w", P.w);
-                p.put("f", P.f);
-                p.put("m", P.m);
-                p.put("fluidForce", P.fluidForce);
-                p.put("fluidMoment", P.fluidMoment);
-                p.put("radius", P.radius);
-                p.put("mass", P.mass);
-                p.put("invMass", P.invMass);
-                p.put("invInertia", P.invInertia);
-                p.put("kn", P.kn);
-                p.put("ks", P.ks);
-                p.put("fixity", P.fixity);
-                p.put("symmetry", P.symmetry);
-                p.put("x0", w.x0_);
+                w.particles().forEachArray
+                (
+                    [&](const char* name, const auto& a) { p.put(name, a); }
+                );
+                p.put("x0", w.rebuildPositions());
             }
             {
                 Handle g = makeGroup(ctx, file, "pairs");
                 const Writer p{ctx, g, "/pairs"};
-                const auto& s = w.pairs_;
+                const auto& s = w.pairs();
                 p.field("i", s, [](const Pair& e) { return e.i; });
                 p.field("j", s, [](const Pair& e) { return e.j; });
                 p.field("bond", s, [](const Pair& e) { return e.bond; });
@@ -368,8 +367,8 @@ void writeState(const World& w, const std::string& path)
                 p.put
                 (
                     "mr",
-                    w.rolling_.size() == s.size()
-                  ? w.rolling_
+                    w.rollingMoments().size() == s.size()
+                  ? w.rollingMoments()
                   : std::vector<Vec3>(s.size(), Vec3{0, 0, 0})
                 );
             }
@@ -377,7 +376,7 @@ void writeState(const World& w, const std::string& path)
                 Handle g = makeGroup(ctx, file, "bonds");
                 const Writer p{ctx, g, "/bonds"};
                 using B = models::Bond;
-                const auto& s = w.bonds_;
+                const auto& s = w.bonds();
                 p.field("i", s, [](const B& e) { return e.i; });
                 p.field("j", s, [](const B& e) { return e.j; });
                 p.field("alive", s, [](const B& e) { return e.alive; });
@@ -399,7 +398,7 @@ void writeState(const World& w, const std::string& path)
             {
                 Handle g = makeGroup(ctx, file, "wallPairs");
                 const Writer p{ctx, g, "/wallPairs"};
-                const auto& s = w.wallPairs_;
+                const auto& s = w.wallPairs();
                 p.field("particle", s, [](const WallPair& e) { return e.p; });
                 p.field("wall", s, [](const WallPair& e) { return e.wall; });
                 p.field("fs", s, [](const WallPair& e) { return e.fs; });
@@ -407,7 +406,7 @@ void writeState(const World& w, const std::string& path)
             {
                 Handle g = makeGroup(ctx, file, "walls");
                 const Writer p{ctx, g, "/walls"};
-                const auto& s = w.walls_;
+                const auto& s = w.walls();
                 p.field("point", s, [](const Wall& e) { return e.point; });
                 p.field("normal", s, [](const Wall& e) { return e.normal; });
                 p.field("motion", s, [](const Wall& e) { return std::int32_t(e.motion); });
@@ -425,19 +424,19 @@ void writeState(const World& w, const std::string& path)
                 p.field("normalForce", s, [](const Wall& e) { return e.normalForce; });
                 p.field("stiffness", s, [](const Wall& e) { return e.stiffness; });
                 p.field("stress", s, [](const Wall& e) { return e.stress; });
-                p.put("point0", w.wallPoint0_);
+                p.put("point0", w.rebuildWallPoints());
             }
             {
                 Handle g = makeGroup(ctx, file, "symmetryPlanes");
                 const Writer p{ctx, g, "/symmetryPlanes"};
-                const auto& s = w.symmetryPlanes_;
+                const auto& s = w.symmetryPlanes();
                 p.field("point", s, [](const SymmetryPlane& e) { return e.point; });
                 p.field("normal", s, [](const SymmetryPlane& e) { return e.normal; });
             }
             {
                 Handle g = makeGroup(ctx, file, "breaks");
                 const Writer p{ctx, g, "/breaks"};
-                const auto& s = w.breaks_;
+                const auto& s = w.breaks();
                 p.field("time", s, [](const BreakEvent& e) { return e.time; });
                 p.field("centre", s, [](const BreakEvent& e) { return e.centre; });
                 p.field("normal", s, [](const BreakEvent& e) { return e.normal; });
@@ -496,89 +495,78 @@ void readState(World& w, const std::string& path)
           + ", this build reads " + std::to_string(stateFileVersion));
     }
 
-    // Read everything into a fresh world first: a failure leaves w unchanged
-    World n(w.contact_, w.bond_, w.integration_);
+    // Read everything into a state first: a failure leaves w unchanged
+    WorldState n;
 
     {
         Handle g = openGroup(ctx, file, "parameters");
         const Reader p{ctx, g, "/parameters"};
-        n.contact_.stiffness =
+        n.contact.stiffness =
             ContactParameters::Stiffness(p.attr<std::int32_t>("contactStiffness"));
-        n.contact_.modulus = p.d("contactModulus");
-        n.contact_.stiffnessRatio = p.d("contactStiffnessRatio");
-        n.contact_.friction = p.d("contactFriction");
-        n.contact_.rollingFriction = p.d("contactRollingFriction");
-        n.bond_.modulus = p.d("bondModulus");
-        n.bond_.stiffnessRatio = p.d("bondStiffnessRatio");
-        n.bond_.radiusMultiplier = p.d("bondRadiusMultiplier");
-        n.bond_.tensileStrength = p.d("bondTensileStrength");
-        n.bond_.tensileStrengthStd = p.d("bondTensileStrengthStd");
-        n.bond_.cohesion = p.d("bondCohesion");
-        n.bond_.cohesionStd = p.d("bondCohesionStd");
-        n.bond_.frictionAngle = p.d("bondFrictionAngle");
-        n.bond_.gapTolerance = p.d("bondGapTolerance");
-        n.bond_.strengthDistribution = BondParameters::Distribution
+        n.contact.modulus = p.d("contactModulus");
+        n.contact.stiffnessRatio = p.d("contactStiffnessRatio");
+        n.contact.friction = p.d("contactFriction");
+        n.contact.rollingFriction = p.d("contactRollingFriction");
+        n.bond.modulus = p.d("bondModulus");
+        n.bond.stiffnessRatio = p.d("bondStiffnessRatio");
+        n.bond.radiusMultiplier = p.d("bondRadiusMultiplier");
+        n.bond.tensileStrength = p.d("bondTensileStrength");
+        n.bond.tensileStrengthStd = p.d("bondTensileStrengthStd");
+        n.bond.cohesion = p.d("bondCohesion");
+        n.bond.cohesionStd = p.d("bondCohesionStd");
+        n.bond.frictionAngle = p.d("bondFrictionAngle");
+        n.bond.gapTolerance = p.d("bondGapTolerance");
+        n.bond.strengthDistribution = BondParameters::Distribution
         (
             p.attr<std::int32_t>("bondStrengthDistribution")
         );
-        n.bond_.momentFactor = p.d("bondMomentFactor");
-        n.bond_.strengthGroups = p.attr<std::int32_t>("bondStrengthGroups");
-        n.bond_.groupReduction = p.d("bondGroupReduction");
-        n.integration_.damping = p.d("damping");
-        n.integration_.safety = p.d("safety");
-        n.integration_.timeStep = p.d("fixedTimeStep");
-        n.integration_.skin = p.d("skin");
-        n.integration_.sortInterval = p.attr<std::int32_t>("sortInterval");
-        n.integration_.densityScaling = p.b("densityScaling");
-        n.nScaled_ = std::size_t(p.i("nDensityScaled"));
-        n.integration_.gravity = p.vec("gravity", 1)[0];
+        n.bond.momentFactor = p.d("bondMomentFactor");
+        n.bond.strengthGroups = p.attr<std::int32_t>("bondStrengthGroups");
+        n.bond.groupReduction = p.d("bondGroupReduction");
+        n.integration.damping = p.d("damping");
+        n.integration.safety = p.d("safety");
+        n.integration.timeStep = p.d("fixedTimeStep");
+        n.integration.skin = p.d("skin");
+        n.integration.sortInterval = p.attr<std::int32_t>("sortInterval");
+        n.integration.densityScaling = p.b("densityScaling");
+        n.counters.nDensityScaled = std::size_t(p.i("nDensityScaled"));
+        n.integration.gravity = p.vec("gravity", 1)[0];
     }
 
-    n.time_ = root.d("time");
-    n.dt_ = root.d("timeStep");
-    n.eventPressure_ = root.d("eventPressure");
-    n.nextId_ = root.i("nextId");
-    n.nBonds_ = std::size_t(root.i("nBonds"));
-    n.stats_.steps = root.attr<std::uint64_t>("steps");
-    n.stats_.rebuilds = root.attr<std::uint64_t>("rebuilds");
-    n.valid_ = root.b("valid");
-    n.sorted_ = root.b("sorted");
-    n.skin_ = root.d("skin");
-    n.maxDisplacement2_ = root.d("maxDisplacement2");
-    n.wallDisplacement_ = root.d("wallDisplacement");
+    n.counters.time = root.d("time");
+    n.counters.timeStep = root.d("timeStep");
+    n.counters.eventPressure = root.d("eventPressure");
+    n.counters.nextId = root.i("nextId");
+    n.counters.nBonds = std::size_t(root.i("nBonds"));
+    n.counters.steps = root.attr<std::uint64_t>("steps");
+    n.counters.rebuilds = root.attr<std::uint64_t>("rebuilds");
+    n.counters.valid = root.b("valid");
+    n.counters.sorted = root.b("sorted");
+    n.counters.skin = root.d("skin");
+    n.counters.maxDisplacement2 = root.d("maxDisplacement2");
+    n.counters.wallDisplacement = root.d("wallDisplacement");
     {
         const auto s = root.get<std::uint64_t>("rngState", 4);
-        n.random_.setState({s[0], s[1], s[2], s[3]});
+        n.rng = {s[0], s[1], s[2], s[3]};
     }
 
     {
         Handle g = openGroup(ctx, file, "particles");
         const Reader p{ctx, g, "/particles"};
-        Particles& P = n.p_;
+        Particles& P = n.particles;
         P.id = p.get<std::int64_t>("id");
         const std::size_t np = P.id.size();
-        P.x = p.vec("x", np);
-        P.v = p.vec("v", np);
-        P.w = p.vec("w", np);
-        P.f = p.vec("f", np);
-        P.m = p.vec("m", np);
-        P.fluidForce = p.vec("fluidForce", np);
-        P.fluidMoment = p.vec("fluidMoment", np);
-        P.radius = p.get<double>("radius", np);
-        P.mass = p.get<double>("mass", np);
-        P.invMass = p.get<double>("invMass", np);
-        P.invInertia = p.get<double>("invInertia", np);
-        P.kn = p.get<double>("kn", np);
-        P.ks = p.get<double>("ks", np);
-        P.fixity = p.get<std::uint8_t>("fixity", np);
-        P.symmetry = p.get<std::uint8_t>("symmetry", np);
-        n.x0_ = p.vec("x0");
-        if (n.valid_ && n.x0_.size() != np)
+        P.forEachArray
+        (
+            [&](const char* name, auto& a) { p.into(name, a, np); }
+        );
+        n.rebuildPositions = p.vec("x0");
+        if (n.counters.valid && n.rebuildPositions.size() != np)
         {
             ctx.fail("/particles/x0", "expected one row per particle");
         }
     }
-    const auto np = std::int64_t(n.p_.size());
+    const auto np = std::int64_t(n.particles.size());
     auto checkIndex = [&](const char* where, std::int64_t k, std::int64_t limit)
     {
         if (k < 0 || k >= limit)
@@ -607,12 +595,12 @@ void readState(World& w, const std::string& path)
         const auto sigmaC = p.get<double>("sigmaC", nb);
         const auto cohesion = p.get<double>("cohesion", nb);
         const auto tanPhi = p.get<double>("tanPhi", nb);
-        n.bonds_.resize(nb);
+        n.bonds.resize(nb);
         for (std::size_t k = 0; k < nb; ++k)
         {
             checkIndex("/bonds/i", i[k], np);
             checkIndex("/bonds/j", j[k], np);
-            models::Bond& b = n.bonds_[k];
+            models::Bond& b = n.bonds[k];
             b.i = i[k]; b.j = j[k]; b.alive = alive[k]; b.pad_ = 0;
             b.fs = fs[k]; b.ms = ms[k]; b.fn = fn[k]; b.mn = mn[k];
             b.knA = knA[k]; b.ksA = ksA[k]; b.knI = knI[k]; b.ksJ = ksJ[k];
@@ -629,20 +617,20 @@ void readState(World& w, const std::string& path)
         const auto bond = p.get<std::int32_t>("bond", nc);
         const auto fs = p.vec("fs", nc);
         const auto mr = p.vec("mr", nc);
-        n.pairs_.resize(nc);
+        n.pairs.resize(nc);
         for (std::size_t k = 0; k < nc; ++k)
         {
             checkIndex("/pairs/i", i[k], np);
             checkIndex("/pairs/j", j[k], np);
             if (bond[k] >= 0)
             {
-                checkIndex("/pairs/bond", bond[k], std::int64_t(n.bonds_.size()));
+                checkIndex("/pairs/bond", bond[k], std::int64_t(n.bonds.size()));
             }
-            n.pairs_[k] = Pair{i[k], j[k], bond[k], 0, fs[k]};
+            n.pairs[k] = Pair{i[k], j[k], bond[k], 0, fs[k]};
         }
-        if (n.contact_.rollingFriction > 0)
+        if (n.contact.rollingFriction > 0)
         {
-            n.rolling_.assign(mr.begin(), mr.end());
+            n.rolling.assign(mr.begin(), mr.end());
         }
     }
     {
@@ -666,11 +654,11 @@ void readState(World& w, const std::string& path)
         const auto normalForce = p.get<double>("normalForce", nw);
         const auto stiffness = p.get<double>("stiffness", nw);
         const auto stress = p.get<double>("stress", nw);
-        n.wallPoint0_ = p.vec("point0");
-        n.walls_.resize(nw);
+        n.rebuildWallPoints = p.vec("point0");
+        n.walls.resize(nw);
         for (std::size_t k = 0; k < nw; ++k)
         {
-            Wall& W = n.walls_[k];
+            Wall& W = n.walls[k];
             W.point = point[k]; W.normal = normal[k];
             if (motion[k] < 0 || motion[k] > 2)
             {
@@ -700,12 +688,12 @@ void readState(World& w, const std::string& path)
         const std::size_t nc = pi.size();
         const auto wi = p.get<std::int32_t>("wall", nc);
         const auto fs = p.vec("fs", nc);
-        n.wallPairs_.resize(nc);
+        n.wallPairs.resize(nc);
         for (std::size_t k = 0; k < nc; ++k)
         {
             checkIndex("/wallPairs/particle", pi[k], np);
-            checkIndex("/wallPairs/wall", wi[k], std::int64_t(n.walls_.size()));
-            n.wallPairs_[k] = WallPair{pi[k], wi[k], fs[k]};
+            checkIndex("/wallPairs/wall", wi[k], std::int64_t(n.walls.size()));
+            n.wallPairs[k] = WallPair{pi[k], wi[k], fs[k]};
         }
     }
     {
@@ -713,10 +701,10 @@ void readState(World& w, const std::string& path)
         const Reader p{ctx, g, "/symmetryPlanes"};
         const auto point = p.vec("point");
         const auto normal = p.vec("normal", point.size());
-        n.symmetryPlanes_.resize(point.size());
+        n.symmetryPlanes.resize(point.size());
         for (std::size_t k = 0; k < point.size(); ++k)
         {
-            n.symmetryPlanes_[k] = SymmetryPlane{point[k], normal[k]};
+            n.symmetryPlanes[k] = SymmetryPlane{point[k], normal[k]};
         }
     }
     {
@@ -730,10 +718,10 @@ void readState(World& w, const std::string& path)
         const auto idA = p.get<std::int64_t>("idA", ne);
         const auto idB = p.get<std::int64_t>("idB", ne);
         const auto pressure = p.get<double>("pressure", ne);
-        n.breaks_.resize(ne);
+        n.breaks.resize(ne);
         for (std::size_t k = 0; k < ne; ++k)
         {
-            n.breaks_[k] = BreakEvent
+            n.breaks[k] = BreakEvent
             {
                 t[k], centre[k], normal[k], models::BreakMode(mode[k]),
                 idA[k], idB[k], pressure[k]
@@ -741,7 +729,14 @@ void readState(World& w, const std::string& path)
         }
     }
 
-    w = std::move(n);
+    try
+    {
+        w.restore(std::move(n));
+    }
+    catch (const std::invalid_argument& e)
+    {
+        ctx.fail("/", e.what());
+    }
 }
 
 } // namespace io
