@@ -88,6 +88,7 @@ Usage
 
 #include "demProperties.H"
 #include "demConversions.H"
+#include "createDemWorld.H"
 #include "wallsTable.H"
 
 #include "couplingProperties.H"
@@ -103,7 +104,6 @@ Usage
 #include "injectionTable.H"
 #include "boreholeFlowRateFvPatchScalarField.H"
 
-#include "dem/Packing.hpp"
 #include "dem/World.hpp"
 #include "dem/io/StateFile.hpp"
 #include "dem/analysis/Escape.hpp"
@@ -119,7 +119,6 @@ Usage
 
 #include <signal.h>
 #include <unistd.h>
-#include <optional>
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -1,0 +1,250 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+\*---------------------------------------------------------------------------*/
+
+#include "createDemWorld.H"
+#include "demConversions.H"
+#include "IOdictionary.H"
+#include "OSspecific.H"
+
+#include "dem/Packing.hpp"
+#include "dem/io/StateFile.hpp"
+
+#include <chrono>
+#include <cstdint>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+using namespace Foam;
+
+//- Bonds, bonds per particle and coordination number, for the log
+void reportSample(const dem::World& world)
+{
+    const label nParticles = label(world.particles().size());
+    Info<< "    " << nParticles << " particles, " << label(world.nBonds())
+        << " bonds, " << scalar(2*world.nBonds())/max(nParticles, 1)
+        << " bonds per particle, coordination number "
+        << scalar(2*world.nContacts())/max(nParticles, 1) << nl;
+}
+
+
+//- The restart: state and stage of the start time
+void readRestart
+(
+    const Time& runTime,
+    const fileName& stateFile,
+    bpm::demProperties& properties,
+    dem::World& world
+)
+{
+    Info<< "Reading the DEM state " << stateFile << endl;
+
+    dem::io::readState(world, stateFile);
+
+    // The loading programme's position: the stage entered last (its wall
+    // settings and any bonding it did are part of the DEM state)
+    const IOdictionary demControl
+    (
+        IOobject
+        (
+            "demControl",
+            runTime.timeName(),
+            "uniform",
+            runTime,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE,
+            false
+        )
+    );
+
+    bpm::demStages& stages = properties.stages();
+    stages.setCurrent(demControl.get<label>("stage"));
+
+    Info<< "    " << label(world.particles().size()) << " particles, "
+        << label(world.nBonds()) << " bonds, DEM t = " << world.time()
+        << " s, stage "
+        << (stages.current() >= 0 ? stages.name(stages.current()) : word("none"))
+        << nl;
+}
+
+
+//- The bonded sample of bpmGenerateSample
+void readSample
+(
+    const fileName& sampleFile,
+    bpm::demProperties& properties,
+    dem::World& world
+)
+{
+    Info<< "Reading the bonded sample " << sampleFile << endl;
+
+    dem::io::readState(world, sampleFile);
+
+    if (properties.stages().bondAtStart())
+    {
+        Info<< "    (bondAtStart ignored: the sample is bonded already)"
+            << nl;
+    }
+
+    properties.stages().setInitial(world.walls());
+    world.initialise();
+    reportSample(world);
+}
+
+
+//- demProperties' sample box, packed, its walls set, bonded
+void packSample
+(
+    const boundBox& meshBounds,
+    bpm::demProperties& properties,
+    dem::World& world
+)
+{
+    Info<< "Packing the sample box" << endl;
+
+    const auto packStart = std::chrono::steady_clock::now();
+    const dem::Packing packing = dem::packBox(properties.packing());
+
+    Info<< "    " << label(packing.radius.size()) << " particles in "
+        << bpm::toFoam(packing.lo) << ' ' << bpm::toFoam(packing.hi)
+        << ", porosity " << packing.porosity << ", "
+        << std::chrono::duration<double>
+           (
+               std::chrono::steady_clock::now() - packStart
+           ).count()
+        << " s" << endl;
+
+    // The fluid mesh must hold the sample
+    const boundBox sampleBox(bpm::toFoam(packing.lo), bpm::toFoam(packing.hi));
+    const scalar tol = 1e-6*mag(meshBounds.span());
+    if
+    (
+        !meshBounds.contains(sampleBox.min() + vector::uniform(tol))
+     || !meshBounds.contains(sampleBox.max() - vector::uniform(tol))
+    )
+    {
+        WarningInFunction
+            << "The sample box " << sampleBox
+            << " is not inside the mesh " << meshBounds << endl;
+    }
+
+    dem::addPacking
+    (
+        world, packing, properties.packing().density,
+        properties.wallFriction()
+    );
+
+    if
+    (
+        properties.contact().stiffness
+     == dem::ContactParameters::Stiffness::series
+    )
+    {
+        const bpm::particleStiffnessParameters& k =
+            properties.particleStiffness();
+        for (std::size_t i = 0; i < world.particles().size(); ++i)
+        {
+            world.setParticleStiffness(std::int32_t(i), k.normal, k.shear);
+        }
+    }
+
+    properties.stages().setInitial(world.walls());
+    world.initialise();
+
+    const label nParticles = label(world.particles().size());
+    Info<< "    coordination number "
+        << scalar(2*world.nContacts())/max(nParticles, 1) << nl;
+
+    if (properties.stages().bondAtStart())
+    {
+        const label nBonds = label(world.bondContacts());
+        Info<< "    " << nBonds << " bonds, "
+            << scalar(2*nBonds)/max(nParticles, 1) << " bonds per particle"
+            << nl;
+    }
+    else
+    {
+        Info<< "    no bonds at the start (bondAtStart no)" << nl;
+    }
+
+    // The time step follows the bond stiffnesses
+    world.initialise();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * Global Functions  * * * * * * * * * * * * * //
+
+dem::World Foam::bpm::createDemWorld
+(
+    const Time& runTime,
+    const boundBox& meshBounds,
+    demProperties& properties
+)
+{
+    const bool restart = runTime.startTime().value() > 0;
+    const fileName stateFile(runTime.timePath()/"uniform"/"dem.h5");
+
+    if (restart && !isFile(stateFile))
+    {
+        FatalErrorInFunction
+            << "Start time " << runTime.timeName() << " is not 0 but the DEM"
+            << " state file " << stateFile << " does not exist:"
+            << " cannot restart the DEM (no new sample is packed)"
+            << exit(FatalError);
+    }
+
+    // At time 0 the DEM starts either from a bonded sample written by
+    // bpmGenerateSample (sampleFile, e.g. "constant/sample.h5": a box with
+    // a borehole, say) or from a packing of demProperties' sample box
+    fileName sampleFile;
+    if (properties.readIfPresent("sampleFile", sampleFile))
+    {
+        sampleFile.expand();
+        if (!sampleFile.isAbsolute())
+        {
+            sampleFile = runTime.globalPath()/sampleFile;
+        }
+        if (!restart && !isFile(sampleFile))
+        {
+            FatalIOErrorInFunction(properties)
+                << "Entry 'sampleFile': the sample state " << sampleFile
+                << " does not exist (bpmGenerateSample writes it)"
+                << exit(FatalIOError);
+        }
+    }
+
+    dem::World world
+    (
+        properties.contact(),
+        properties.bond(),
+        properties.integration(),
+        std::uint64_t(properties.seed())
+    );
+
+    if (restart)
+    {
+        readRestart(runTime, stateFile, properties, world);
+    }
+    else if (!sampleFile.empty())
+    {
+        readSample(sampleFile, properties, world);
+    }
+    else
+    {
+        packSample(meshBounds, properties, world);
+    }
+
+    return world;
+}
+
+
+// ************************************************************************* //

@@ -1,0 +1,72 @@
+/*---------------------------------------------------------------------------*\
+    bpmFoam: bonded-particle rock fracturing with OpenFOAM and libdem
+-------------------------------------------------------------------------------
+License
+    This file is part of bpmFoam, distributed under GPL-3.0-or-later.
+
+Function
+    Foam::bpm::createDemWorld
+
+Description
+    The DEM of a run starting at runTime's start time (SPEC 7), in one of
+    three ways:
+      - restart (start time > 0): the whole DEM state from the start time's
+        uniform/dem.h5, and the loading programme's stage from
+        uniform/demControl, both written by bpmFoam's demWrite.H;
+      - sample (time 0, demProperties sampleFile): a bonded sample written
+        by bpmGenerateSample, with the walls' settings from the start;
+      - packing (time 0, otherwise): demProperties' sample box packed,
+        its particles and six walls added, the contacts bonded unless
+        bondAtStart is no, the walls' settings from the start.
+    The world returned is initialised (neighbour lists, time step).
+
+    A missing state or sample file stops with a FatalError naming it (a
+    FatalIOError naming sampleFile and demProperties for the sample); a
+    sample box outside the mesh is warned about. A corrupt state file
+    throws libdem's StateFileError, which names the file and dataset.
+
+Usage
+    \verbatim
+    dem::World demWorld(bpm::createDemWorld(runTime, mesh.bounds(), props));
+    \endverbatim
+
+SourceFiles
+    createDemWorld.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef bpmCreateDemWorld_H
+#define bpmCreateDemWorld_H
+
+#include "boundBox.H"
+#include "Time.H"
+
+#include "demProperties.H"
+
+#include "dem/World.hpp"
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+namespace Foam
+{
+namespace bpm
+{
+
+//- The DEM world of a run starting at runTime's start time; meshBounds:
+//  the fluid mesh's, which a packed sample box should lie in. Sets the
+//  stages' initial (time 0) or current (restart) position.
+dem::World createDemWorld
+(
+    const Time& runTime,
+    const boundBox& meshBounds,
+    demProperties& properties
+);
+
+} // End namespace bpm
+} // End namespace Foam
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+#endif
+
+// ************************************************************************* //
