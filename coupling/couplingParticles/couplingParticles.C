@@ -129,9 +129,12 @@ void Foam::bpm::couplingParticles::keepLowestProcessor(labelList& cells)
 }
 
 
-void Foam::bpm::couplingParticles::update(const dem::Particles& particles)
+void Foam::bpm::couplingParticles::update
+(
+    const dem::CouplingView& particles
+)
 {
-    const label n = label(particles.size());
+    const label n = label(particles.size);
 
     x_.setSize(n);
     v_.setSize(n);
@@ -171,19 +174,23 @@ void Foam::bpm::couplingParticles::update(const dem::Particles& particles)
 void Foam::bpm::couplingParticles::writeForces
 (
     const vectorField& force,
-    dem::Particles& particles
+    const dem::CouplingView& particles
 ) const
 {
-    if (force.size() != x_.size() || label(particles.size()) != x_.size())
+    if (force.size() != x_.size() || label(particles.size) != x_.size())
     {
         FatalErrorInFunction
             << force.size() << " forces for " << x_.size()
-            << " coupled and " << label(particles.size())
+            << " coupled and " << label(particles.size)
             << " DEM particles: the DEM changed between update and"
             << " writeForces" << exit(FatalError);
     }
-
-    particles.fluidForce.resize(particles.size());
+    if (particles.size > 0 && !particles.fluidForce)
+    {
+        FatalErrorInFunction
+            << "A read-only DEM view (of a const World) cannot take the"
+            << " fluid forces" << exit(FatalError);
+    }
 
     if (!Pstream::parRun())
     {

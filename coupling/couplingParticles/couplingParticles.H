@@ -9,9 +9,11 @@ Class
 
 Description
     The coupling layer's one view of the DEM particles: plain OpenFOAM lists
-    of positions, velocities, diameters and volumes, copied from libdem at
-    each exchange, the cell that holds each particle's centre, and the
-    fluid force of each particle, copied back into libdem's fluidForce.
+    of positions, velocities, diameters and volumes, copied at each
+    exchange from libdem's narrow dem::CouplingView (dem/CouplingView.hpp:
+    positions, velocities, radii, ids and a writable fluid force; nothing
+    else of the DEM), the cell that holds each particle's centre, and the
+    fluid force of each particle, copied back through the same view.
 
     Location is incremental: a particle is first looked for in the cell it
     was in at the last exchange and that cell's neighbours, then in the
@@ -50,7 +52,7 @@ SourceFiles
 #include "cellPointWeight.H"
 #include "PtrList.H"
 
-#include "dem/World.hpp"
+#include "dem/CouplingView.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -139,9 +141,9 @@ public:
 
         // Exchange with libdem
 
-            //- Copy positions, velocities and radii from libdem and locate
-            //  every particle in the mesh
-            void update(const dem::Particles& particles);
+            //- Copy positions, velocities and radii from libdem's coupling
+            //  view and locate every particle in the mesh
+            void update(const dem::CouplingView& particles);
 
             //- In parallel, sum each particle's force and drag coefficient
             //  over the processors (each has the part of its own cells: the
@@ -161,7 +163,7 @@ public:
             void writeForces
             (
                 const vectorField& force,
-                dem::Particles& particles
+                const dem::CouplingView& particles
             ) const;
 
 

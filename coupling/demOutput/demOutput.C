@@ -147,7 +147,7 @@ void Foam::bpm::demOutput::writeParticles(const dem::World& world)
 {
     const dem::Particles& P = world.particles();
 
-    located_.update(P);
+    located_.update(world.couplingView());
 
     const label nAll = label(P.size());
 

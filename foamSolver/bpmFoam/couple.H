@@ -27,7 +27,7 @@
 
     if (demMoved)
     {
-        couplingParticles.update(demWorld.particles());
+        couplingParticles.update(demWorld.couplingView());
     }
 
     const auto t1 = clock::now();
@@ -162,7 +162,7 @@
         }
     }
 
-    couplingParticles.writeForces(particleForce, demWorld.particles());
+    couplingParticles.writeForces(particleForce, demWorld.couplingView());
 
     const auto t3 = clock::now();
 

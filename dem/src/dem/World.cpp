@@ -1313,6 +1313,26 @@ std::int32_t World::indexOf(std::int64_t id) const
     return -1;
 }
 
+CouplingView couplingView(const Particles& p)
+{
+    CouplingView c;
+    c.size = p.size();
+    c.x = p.x.data();
+    c.v = p.v.data();
+    c.radius = p.radius.data();
+    c.id = p.id.data();
+    return c;
+}
+
+
+CouplingView couplingView(Particles& p)
+{
+    CouplingView c = couplingView(static_cast<const Particles&>(p));
+    c.fluidForce = p.fluidForce.data();
+    return c;
+}
+
+
 StepCounters World::counters() const
 {
     StepCounters c;

@@ -14,6 +14,7 @@
 // time. Particles are re-sorted along a Morton curve for locality.
 #pragma once
 
+#include "dem/CouplingView.hpp"
 #include "dem/Parameters.hpp"
 #include "dem/Random.hpp"
 #include "dem/Vec3.hpp"
@@ -233,6 +234,9 @@ public:
 
     // ---- access -------------------------------------------------------------
 
+    //- What a fluid coupling reads and writes (CouplingView.hpp)
+    CouplingView couplingView() { return dem::couplingView(p_); }
+    CouplingView couplingView() const { return dem::couplingView(p_); }
     Particles& particles() { return p_; }
     const Particles& particles() const { return p_; }
     std::vector<Wall>& walls() { return walls_; }

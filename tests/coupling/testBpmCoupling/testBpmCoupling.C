@@ -149,7 +149,7 @@ TEST_CASE("couplingParticles: incremental location, outside", "[unit]")
     const label nOut = 3;
 
     bpm::couplingParticles cp(mesh);
-    cp.update(P);
+    cp.update(dem::couplingView(P));
 
     REQUIRE(cp.size() == n);
     CHECK(cp.nInside() == n - nOut);
@@ -171,7 +171,7 @@ TEST_CASE("couplingParticles: incremental location, outside", "[unit]")
     std::reverse(Q.v.begin(), Q.v.end());
     std::reverse(Q.radius.begin(), Q.radius.end());
     std::reverse(Q.id.begin(), Q.id.end());
-    cp.update(Q);
+    cp.update(dem::couplingView(Q));
     CHECK(cp.nHint() == n - nOut);
     CHECK(cp.nNeighbour() == 0);
     CHECK(cp.nSearch() == n + nOut);       // the outside ones again
@@ -181,7 +181,7 @@ TEST_CASE("couplingParticles: incremental location, outside", "[unit]")
     // leaves the mesh: cell -1, searched, no force
     P.x[0].x += h.x();
     P.x[1] = {0.5*L.x(), -0.004, 0.5*L.z()};
-    cp.update(P);
+    cp.update(dem::couplingView(P));
     CHECK(cp.nNeighbour() == 1);
     CHECK(cp.nHint() == 2*(n - nOut) - 2);
     CHECK(cp.cell()[0] == mesh.findCell(cp.x()[0]));
@@ -189,7 +189,7 @@ TEST_CASE("couplingParticles: incremental location, outside", "[unit]")
     CHECK(cp.nOutside() == 3*nOut + 1);
 
     vectorField F(n, vector(1, 2, 3));
-    cp.writeForces(F, P);
+    cp.writeForces(F, dem::couplingView(P));
     CHECK(P.fluidForce[1].x == 0);
     CHECK(P.fluidForce[n - 1].z == 0);
     CHECK(P.fluidForce[0].y == 2);
@@ -197,7 +197,7 @@ TEST_CASE("couplingParticles: incremental location, outside", "[unit]")
     // Back inside: found again by the search (no previous cell)
     P.x[1] = {0.5*L.x(), 0.5*L.y(), 0.5*L.z()};
     const label nSearch0 = cp.nSearch();
-    cp.update(P);
+    cp.update(dem::couplingView(P));
     CHECK(cp.cell()[1] == mesh.findCell(cp.x()[1]));
     CHECK(cp.nSearch() == nSearch0 + nOut + 1);
 }
@@ -210,7 +210,7 @@ TEST_CASE("couplingParticles::interpolate: cell and cellPoint", "[unit]")
 
     dem::Particles P = makeParticles(60, 0.4e-3);
     bpm::couplingParticles cp(mesh);
-    cp.update(P);
+    cp.update(dem::couplingView(P));
 
     volVectorField U
     (
@@ -302,7 +302,7 @@ Foam::label exchangeAndCheck
 
     dem::Particles P = makeParticles(80, 0.6e-3);
     bpm::couplingParticles cp(mesh);
-    cp.update(P);
+    cp.update(dem::couplingView(P));
 
     dictionary dict;
     dict.add("voidFractionModel", voidFraction);
@@ -444,7 +444,7 @@ TEST_CASE("divided: n and shares equal a brute-force point assignment", "[unit]"
 
     dem::Particles P = makeParticles(80, 0.6e-3);
     bpm::couplingParticles cp(mesh);
-    cp.update(P);
+    cp.update(dem::couplingView(P));
 
     volScalarField n
     (
