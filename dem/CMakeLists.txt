@@ -16,6 +16,10 @@ option(BPMFOAM_TESTS "Build the Catch2 tests" ON)
 
 add_library(dem SHARED
     src/dem/World.cpp
+    src/dem/kernels/Integration.cpp
+    src/dem/kernels/PairForces.cpp
+    src/dem/kernels/TimeStep.cpp
+    src/dem/kernels/WallForces.cpp
     src/dem/Packing.cpp
     src/dem/Genesis.cpp
     src/dem/LabTest.cpp

@@ -1,4 +1,8 @@
 #include "dem/World.hpp"
+#include "dem/kernels/Integration.hpp"
+#include "dem/kernels/PairForces.hpp"
+#include "dem/kernels/TimeStep.hpp"
+#include "dem/kernels/WallForces.hpp"
 #include "dem/models/BondStrength.hpp"
 #include "dem/models/LinearContact.hpp"
 
@@ -22,7 +26,6 @@ inline std::uint64_t pairKey(std::int32_t i, std::int32_t j)
     return (std::uint64_t(std::uint32_t(i)) << 32) | std::uint32_t(j);
 }
 
-inline double sgn(double a) { return double((a > 0) - (a < 0)); }
 
 //- Spread the low 21 bits of v to every third bit (Morton code)
 inline std::uint64_t spreadBits(std::uint64_t v)
@@ -836,106 +839,11 @@ void World::rebuild()
 
 void World::computeTimeStep()
 {
-    const bool scaling = integration_.densityScaling;
-    if (integration_.timeStep > 0 && !scaling)
-    {
-        dt_ = integration_.timeStep;
-        return;
-    }
-    const std::size_t n = p_.size();
-    const models::ContactStiffness stiffness = contactStiffness();
-    std::vector<double> kt(n, 0.0), kr(n, 0.0);
-    for (const Pair& c : pairs_)
-    {
-        const double Ri = p_.radius[c.i], Rj = p_.radius[c.j];
-        const auto [kn, ks] =
-            stiffness.pair<models::ShearRatio::divide>(c.i, c.j);
-        double ti = kn, tj = kn;
-        double ri = ks*Ri*Ri, rj = ks*Rj*Rj;
-        if (contact_.rollingFriction > 0)
-        {
-            const double rBar = Ri*Rj/(Ri + Rj);
-            ri += ks*rBar*rBar;
-            rj += ks*rBar*rBar;
-        }
-        if (c.bond >= 0)
-        {
-            const models::Bond& b = bonds_[c.bond];
-            ti += b.knA + b.ksA;
-            tj += b.knA + b.ksA;
-            ri += b.ksA*Ri*Ri + b.knI + b.ksJ;
-            rj += b.ksA*Rj*Rj + b.knI + b.ksJ;
-        }
-        kt[c.i] += ti;
-        kt[c.j] += tj;
-        kr[c.i] += ri;
-        kr[c.j] += rj;
-    }
-    for (const WallPair& c : wallPairs_)
-    {
-        const double R = p_.radius[c.p];
-        const auto [kn, ks] = stiffness.wall(c.p);
-        kt[c.p] += kn;
-        kr[c.p] += ks*R*R;
-    }
-    double dtMin = std::numeric_limits<double>::max();
-    double dtMax = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const double R = p_.radius[i];
-        // A free particle may meet a neighbour next step: assume one contact
-        const auto [kSelf, ksSelf] = stiffness.likePair(std::int32_t(i));
-        kt[i] = std::max(kt[i], kSelf);
-        kr[i] = std::max(kr[i], ksSelf*R*R);
-        const double I = 0.4*p_.mass[i]*R*R;
-        if (!(p_.fixity[i] & Fixity::fixVelocity))
-        {
-            const double t = std::sqrt(p_.mass[i]/kt[i]);
-            dtMin = std::min(dtMin, t);
-            dtMax = std::max(dtMax, t);
-        }
-        if (!(p_.fixity[i] & Fixity::fixSpin))
-        {
-            const double t = std::sqrt(I/kr[i]);
-            dtMin = std::min(dtMin, t);
-            dtMax = std::max(dtMax, t);
-        }
-    }
-    if (dtMin == std::numeric_limits<double>::max())
-    {
-        dtMin = dtMax = 1.0;   // nothing moves freely
-    }
-    if (!scaling)
-    {
-        if (nScaled_ > 0)
-        {
-            // Scaling was switched off: back to the true inertia
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                p_.invMass[i] = 1.0/p_.mass[i];
-                p_.invInertia[i] =
-                    1.0/(0.4*p_.mass[i]*p_.radius[i]*p_.radius[i]);
-            }
-            nScaled_ = 0;
-        }
-        dt_ = integration_.safety*dtMin;
-        return;
-    }
-
-    // Density scaling: inertia raised to m' = k (dt/safety)^2 where needed
-    dt_ = integration_.timeStep > 0
-        ? integration_.timeStep : integration_.safety*dtMax;
-    const double c2 = (dt_/integration_.safety)*(dt_/integration_.safety);
-    nScaled_ = 0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const double R = p_.radius[i];
-        const double m = std::max(p_.mass[i], kt[i]*c2);
-        const double I = std::max(0.4*p_.mass[i]*R*R, kr[i]*c2);
-        nScaled_ += (m > p_.mass[i] || I > 0.4*p_.mass[i]*R*R);
-        p_.invMass[i] = 1.0/m;
-        p_.invInertia[i] = 1.0/I;
-    }
+    dt_ = kernels::timeStep
+    (
+        p_, contactStiffness(), pairs_, bonds_, wallPairs_, contact_,
+        integration_, nScaled_
+    );
 }
 
 
@@ -944,281 +852,38 @@ void World::computeForces(double dt)
     const std::size_t n = p_.size();
     std::fill(p_.f.begin(), p_.f.begin() + n, Vec3{0, 0, 0});
     std::fill(p_.m.begin(), p_.m.begin() + n, Vec3{0, 0, 0});
-    if (contact_.rollingFriction > 0.0 && rolling_.size() == pairs_.size())
-    {
-        pairForces<true>(dt);
-    }
-    else
-    {
-        pairForces<false>(dt);
-    }
+    nBonds_ -= kernels::pairForces
+    (
+        p_, pairs_, rolling_, bonds_, contactStiffness(), contact_,
+        bond_.momentFactor, dt, time_, eventPressure_, breaks_
+    );
 }
 
 
-template<bool Rolling>
-void World::pairForces(double dt)
-{
-
-    const Vec3* __restrict x = p_.x.data();
-    const Vec3* __restrict v = p_.v.data();
-    const Vec3* __restrict w = p_.w.data();
-    const double* __restrict R = p_.radius.data();
-    Vec3* __restrict f = p_.f.data();
-    Vec3* __restrict m = p_.m.data();
-    const models::ContactStiffness stiffness = contactStiffness();
-    const double mu = contact_.friction;
-    const double beta = bond_.momentFactor;
-    const double muR = contact_.rollingFriction;
-    Vec3* __restrict mr = Rolling ? rolling_.data() : nullptr;
-
-    Pair* const pairs = pairs_.data();
-    const std::size_t nPairs = pairs_.size();
-
-    for (std::size_t q = 0; q < nPairs; ++q)
-    {
-        Pair& c = pairs[q];
-        const std::int32_t i = c.i, j = c.j;
-        const Vec3 d = x[j] - x[i];
-        const double r2 = norm2(d);
-        const double cut = R[i] + R[j];
-        if (c.bond < 0 && r2 >= cut*cut)
-        {
-            c.fs = {0, 0, 0};
-            if (Rolling)
-            {
-                mr[q] = {0, 0, 0};
-            }
-            continue;
-        }
-        if (r2 <= 0.0)
-        {
-            continue;   // coincident centres: no defined normal
-        }
-        const models::ContactKinematics k = models::pairKinematics
-        (
-            d, std::sqrt(r2), R[i], R[j], v[i], w[i], v[j], w[j]
-        );
-
-        Vec3 F{0, 0, 0};
-        Vec3 M{0, 0, 0};
-        if (k.gap < 0.0)
-        {
-            const auto [kn, ks] = stiffness.pair(i, j);
-            F = models::linearContactForce(k, kn, ks, mu, dt, c.fs);
-            if (Rolling && c.bond < 0)
-            {
-                M = models::rollingResistanceMoment
-                (
-                    k, R[i], R[j], kn, ks, muR, (w[j] - w[i])*dt, dt, mr[q]
-                );
-            }
-        }
-        else
-        {
-            c.fs = {0, 0, 0};
-            if (Rolling)
-            {
-                mr[q] = {0, 0, 0};
-            }
-        }
-
-        if (c.bond >= 0)
-        {
-            models::Bond& b = bonds_[c.bond];
-            models::BreakMode mode;
-            if (models::updateBond(b, k, (w[j] - w[i])*dt, dt, beta, mode))
-            {
-                breaks_.push_back
-                (
-                    BreakEvent
-                    {
-                        time_, x[i] + k.armA, k.n, mode,
-                        p_.id[i], p_.id[j], eventPressure_
-                    }
-                );
-                b.alive = 0;
-                c.bond = -1;
-                --nBonds_;
-            }
-            else
-            {
-                F += b.fn*k.n + b.fs;
-                M = b.mn*k.n + b.ms;
-            }
-        }
-
-        f[j] += F;
-        f[i] -= F;
-        m[j] += cross(k.armB, F) + M;
-        m[i] -= cross(k.armA, F) + M;
-    }
-}
 
 
-double World::wallArea(const Wall& W) const
-{
-    if (W.spanA[0] >= 0 && W.spanA[1] >= 0 && W.spanB[0] >= 0 && W.spanB[1] >= 0)
-    {
-        const Wall& a0 = walls_[W.spanA[0]];
-        const Wall& a1 = walls_[W.spanA[1]];
-        const Wall& b0 = walls_[W.spanB[0]];
-        const Wall& b1 = walls_[W.spanB[1]];
-        return std::abs(dot(a1.point - a0.point, a0.normal))
-              *std::abs(dot(b1.point - b0.point, b0.normal));
-    }
-    return W.area;
-}
 
 
 void World::wallForces(double dt)
 {
-    for (Wall& W : walls_)
-    {
-        W.force = {0, 0, 0};
-        W.normalForce = 0.0;
-        W.stiffness = 0.0;
-    }
-    const models::ContactStiffness stiffness = contactStiffness();
-    for (WallPair& c : wallPairs_)
-    {
-        Wall& W = walls_[c.wall];
-        const std::int32_t i = c.p;
-        const double R = p_.radius[i];
-        const double gap = dot(p_.x[i] - W.point, W.normal) - R;
-        if (gap >= 0.0)
-        {
-            c.fs = {0, 0, 0};
-            continue;
-        }
-        // Body A = particle, body B = wall; n points from particle to wall
-        models::ContactKinematics k;
-        k.n = -W.normal;
-        k.gap = gap;
-        k.armA = (R + 0.5*gap)*k.n;
-        const Vec3 vrel = W.velocity - p_.v[i] - cross(p_.w[i], k.armA);
-        k.vn = dot(vrel, k.n);
-        k.vt = vrel - k.vn*k.n;
-        k.spin = 0.5*dot(p_.w[i], k.n);
-        const auto [kn, ks] = stiffness.wall(i);
-        const Vec3 F = models::linearContactForce(k, kn, ks, W.friction, dt, c.fs);
-        p_.f[i] -= F;
-        p_.m[i] -= cross(k.armA, F);
-        W.force += F;
-        W.normalForce += dot(F, k.n);
-        W.stiffness += kn;
-    }
-    for (Wall& W : walls_)
-    {
-        W.stress = W.normalForce/wallArea(W);
-    }
+    kernels::wallForces(p_, walls_, wallPairs_, contactStiffness(), dt);
 }
 
 
 void World::updateWallMotion()
 {
-    for (Wall& W : walls_)
-    {
-        if (W.motion != Wall::Motion::servo)
-        {
-            continue;
-        }
-        double u;
-        if (W.stiffness > 0.0)
-        {
-            const double G = W.gain > 0.0
-                ? W.gain : 0.5*wallArea(W)/(W.stiffness*dt_);
-            u = G*(W.targetStress - W.stress);
-        }
-        else
-        {
-            u = W.targetStress > 0.0 ? W.maxSpeed : 0.0;
-        }
-        u = std::max(-W.maxSpeed, std::min(W.maxSpeed, u));
-        W.velocity = u*W.normal;
-    }
+    kernels::servoWalls(walls_, dt_);
 }
 
 
 void World::integrate(double dt)
 {
-    const std::size_t n = p_.size();
-    const double alpha = integration_.damping;
-    const Vec3 g = integration_.gravity;
-    const bool damp = alpha > 0.0;
-    const bool sym = !symmetryPlanes_.empty();
-
-    Vec3* __restrict x = p_.x.data();
-    Vec3* __restrict v = p_.v.data();
-    Vec3* __restrict w = p_.w.data();
-    const Vec3* __restrict f = p_.f.data();
-    const Vec3* __restrict m = p_.m.data();
-    const Vec3* __restrict ff = p_.fluidForce.data();
-    const Vec3* __restrict fm = p_.fluidMoment.data();
-    const double* __restrict mass = p_.mass.data();
-    const double* __restrict invMass = p_.invMass.data();
-    const double* __restrict invI = p_.invInertia.data();
-    const std::uint8_t* __restrict fix = p_.fixity.data();
-    const Vec3* __restrict x0 = x0_.data();
-    double maxD2 = maxDisplacement2_;
-    bool nonFinite = false;
-
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (!(fix[i] & Fixity::fixVelocity))
-        {
-            Vec3 F = f[i] + ff[i] + mass[i]*g;
-            if (damp)
-            {
-                F.x -= alpha*std::abs(F.x)*sgn(v[i].x);
-                F.y -= alpha*std::abs(F.y)*sgn(v[i].y);
-                F.z -= alpha*std::abs(F.z)*sgn(v[i].z);
-            }
-            v[i] += (invMass[i]*dt)*F;
-        }
-        if (!(fix[i] & Fixity::fixSpin))
-        {
-            Vec3 M = m[i] + fm[i];
-            if (damp)
-            {
-                M.x -= alpha*std::abs(M.x)*sgn(w[i].x);
-                M.y -= alpha*std::abs(M.y)*sgn(w[i].y);
-                M.z -= alpha*std::abs(M.z)*sgn(w[i].z);
-            }
-            w[i] += (invI[i]*dt)*M;
-        }
-        if (sym && p_.symmetry[i])
-        {
-            for (std::size_t k = 0; k < symmetryPlanes_.size(); ++k)
-            {
-                if (p_.symmetry[i] & (1u << k))
-                {
-                    const Vec3& nk = symmetryPlanes_[k].normal;
-                    v[i] -= dot(v[i], nk)*nk;
-                    w[i] = dot(w[i], nk)*nk;
-                }
-            }
-        }
-        x[i] += dt*v[i];
-        const double d2 = norm2(x[i] - x0[i]);
-        maxD2 = d2 > maxD2 ? d2 : maxD2;
-        nonFinite |= (d2 != d2);
-    }
-    // A NaN anywhere forces the rebuild, which reports the particle
-    maxDisplacement2_ = nonFinite ? std::numeric_limits<double>::quiet_NaN() : maxD2;
-
-    for (std::size_t k = 0; k < walls_.size(); ++k)
-    {
-        Wall& W = walls_[k];
-        if (W.motion != Wall::Motion::fixed)
-        {
-            W.point += dt*W.velocity;
-            wallDisplacement_ = std::max
-            (
-                wallDisplacement_,
-                std::abs(dot(W.point - wallPoint0_[k], W.normal))
-            );
-        }
-    }
+    maxDisplacement2_ = kernels::integrate
+    (
+        p_, integration_, symmetryPlanes_, x0_, dt, maxDisplacement2_
+    );
+    wallDisplacement_ =
+        kernels::moveWalls(walls_, wallPoint0_, dt, wallDisplacement_);
 }
 
 

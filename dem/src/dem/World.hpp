@@ -15,6 +15,8 @@
 #pragma once
 
 #include "dem/CouplingView.hpp"
+#include "dem/Interactions.hpp"
+#include "dem/Particles.hpp"
 #include "dem/Parameters.hpp"
 #include "dem/Random.hpp"
 #include "dem/Vec3.hpp"
@@ -31,88 +33,6 @@
 
 namespace dem
 {
-
-//- One bond failure (SPEC 2): where, when, how, between whom
-struct BreakEvent
-{
-    double time;              //!< [s]
-    Vec3 centre;              //!< bond centre (contact point) [m]
-    Vec3 normal;              //!< unit normal, particle idA -> idB
-    models::BreakMode mode;
-    std::int64_t idA, idB;    //!< persistent particle ids
-    double pressure;          //!< injection pressure at the time [Pa]
-};
-
-//- Particle data, structure of arrays. Index order may change (Morton
-//  re-sort); `id` is the persistent identity.
-struct Particles
-{
-    std::vector<Vec3> x, v, w;          //!< position, velocity, spin
-    std::vector<Vec3> f, m;             //!< contact force, moment (last step)
-    std::vector<Vec3> fluidForce;       //!< external force held constant [N]
-    std::vector<Vec3> fluidMoment;      //!< external moment [N m]
-    std::vector<double> radius, mass, invMass, invInertia;
-    std::vector<double> kn, ks;         //!< per-particle stiffness (series)
-    std::vector<std::uint8_t> fixity;   //!< Fixity bits
-    std::vector<std::uint8_t> symmetry; //!< bit k: touches symmetry plane k
-    std::vector<std::int64_t> id;
-
-    std::size_t size() const { return x.size(); }
-
-    //- Call f(name, array) for every per-particle array above, in this
-    //  order: the one list that re-sorting, removal and the state file use,
-    //  so that an array added here is carried by all of them
-    template<class F>
-    void forEachArray(F&& f)
-    {
-        forEach(*this, f);
-    }
-    template<class F>
-    void forEachArray(F&& f) const
-    {
-        forEach(*this, f);
-    }
-
-private:
-    template<class P, class F>
-    static void forEach(P& p, F& f)
-    {
-        f("id", p.id);
-        f("x", p.x);
-        f("v", p.v);
-        f("w", p.w);
-        f("f", p.f);
-        f("m", p.m);
-        f("fluidForce", p.fluidForce);
-        f("fluidMoment", p.fluidMoment);
-        f("radius", p.radius);
-        f("mass", p.mass);
-        f("invMass", p.invMass);
-        f("invInertia", p.invInertia);
-        f("kn", p.kn);
-        f("ks", p.ks);
-        f("fixity", p.fixity);
-        f("symmetry", p.symmetry);
-    }
-};
-
-//- A contact candidate: shear history and the pair's bond (or -1). The
-//  rolling-resistance moment, when that is on, is kept apart
-//  (World::rollingMoments) so that the pair stays 40 bytes without it.
-struct Pair
-{
-    std::int32_t i, j;
-    std::int32_t bond;
-    std::int32_t pad_;
-    Vec3 fs;
-};
-
-//- A particle-wall contact candidate
-struct WallPair
-{
-    std::int32_t p, wall;
-    Vec3 fs;
-};
 
 //- Timing and size figures for the benchmark
 struct WorldStatistics
@@ -300,15 +220,10 @@ private:
     void computeTimeStep();
     //- Contact and bond forces; increments over dt (0: evaluate only)
     void computeForces(double dt);
-    //- The pair loop; Rolling: rolling resistance on (a compile-time
-    //  switch, so the plain model's loop carries no trace of it)
-    template<bool Rolling>
-    void pairForces(double dt);
     void wallForces(double dt);
     void updateWallMotion();
     void integrate(double dt);
     void compactBonds();
-    double wallArea(const Wall& w) const;
 
     ContactParameters contact_;
     BondParameters bond_;

@@ -1,0 +1,43 @@
+// Interactions: the pair list's and wall-pair list's rows, and the break
+// log's events. The pair list is sorted by (i, j) and holds each contact
+// candidate's shear history and the index of its bond in the bond store.
+#pragma once
+
+#include "dem/Vec3.hpp"
+#include "dem/models/ParallelBond.hpp"
+
+#include <cstdint>
+
+namespace dem
+{
+
+//- One bond failure (SPEC 2): where, when, how, between whom
+struct BreakEvent
+{
+    double time;              //!< [s]
+    Vec3 centre;              //!< bond centre (contact point) [m]
+    Vec3 normal;              //!< unit normal, particle idA -> idB
+    models::BreakMode mode;
+    std::int64_t idA, idB;    //!< persistent particle ids
+    double pressure;          //!< injection pressure at the time [Pa]
+};
+
+//- A contact candidate: shear history and the pair's bond (or -1). The
+//  rolling-resistance moment, when that is on, is kept apart
+//  (World::rollingMoments) so that the pair stays 40 bytes without it.
+struct Pair
+{
+    std::int32_t i, j;
+    std::int32_t bond;
+    std::int32_t pad_;
+    Vec3 fs;
+};
+
+//- A particle-wall contact candidate
+struct WallPair
+{
+    std::int32_t p, wall;
+    Vec3 fs;
+};
+
+} // namespace dem

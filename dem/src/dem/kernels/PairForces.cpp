@@ -1,0 +1,165 @@
+#include "dem/kernels/PairForces.hpp"
+#include "dem/models/ContactKinematics.hpp"
+#include "dem/models/LinearContact.hpp"
+
+#include <cmath>
+
+namespace dem
+{
+namespace kernels
+{
+
+namespace
+{
+
+//- Rolling: rolling resistance on (a compile-time switch, so the plain
+//  model's loop carries no trace of it)
+template<bool Rolling>
+std::size_t pairLoop
+(
+    Particles& p,
+    std::vector<Pair>& pairList,
+    std::vector<Vec3>& rolling,
+    std::vector<models::Bond>& bonds,
+    const models::ContactStiffness& contactStiffness,
+    const ContactParameters& contact,
+    double momentFactor,
+    double dt,
+    double time,
+    double eventPressure,
+    std::vector<BreakEvent>& breaks
+)
+{
+    // A local copy: the stores through the pair list cannot alias it
+    const models::ContactStiffness stiffness = contactStiffness;
+    const Vec3* __restrict x = p.x.data();
+    const Vec3* __restrict v = p.v.data();
+    const Vec3* __restrict w = p.w.data();
+    const double* __restrict R = p.radius.data();
+    Vec3* __restrict f = p.f.data();
+    Vec3* __restrict m = p.m.data();
+    const double mu = contact.friction;
+    const double beta = momentFactor;
+    const double muR = contact.rollingFriction;
+    Vec3* __restrict mr = Rolling ? rolling.data() : nullptr;
+
+    Pair* const pairs = pairList.data();
+    const std::size_t nPairs = pairList.size();
+
+    std::size_t broken = 0;
+    for (std::size_t q = 0; q < nPairs; ++q)
+    {
+        Pair& c = pairs[q];
+        const std::int32_t i = c.i, j = c.j;
+        const Vec3 d = x[j] - x[i];
+        const double r2 = norm2(d);
+        const double cut = R[i] + R[j];
+        if (c.bond < 0 && r2 >= cut*cut)
+        {
+            c.fs = {0, 0, 0};
+            if (Rolling)
+            {
+                mr[q] = {0, 0, 0};
+            }
+            continue;
+        }
+        if (r2 <= 0.0)
+        {
+            continue;   // coincident centres: no defined normal
+        }
+        const models::ContactKinematics k = models::pairKinematics
+        (
+            d, std::sqrt(r2), R[i], R[j], v[i], w[i], v[j], w[j]
+        );
+
+        Vec3 F{0, 0, 0};
+        Vec3 M{0, 0, 0};
+        if (k.gap < 0.0)
+        {
+            const auto [kn, ks] = stiffness.pair(i, j);
+            F = models::linearContactForce(k, kn, ks, mu, dt, c.fs);
+            if (Rolling && c.bond < 0)
+            {
+                M = models::rollingResistanceMoment
+                (
+                    k, R[i], R[j], kn, ks, muR, (w[j] - w[i])*dt, dt, mr[q]
+                );
+            }
+        }
+        else
+        {
+            c.fs = {0, 0, 0};
+            if (Rolling)
+            {
+                mr[q] = {0, 0, 0};
+            }
+        }
+
+        if (c.bond >= 0)
+        {
+            models::Bond& b = bonds[c.bond];
+            models::BreakMode mode;
+            if (models::updateBond(b, k, (w[j] - w[i])*dt, dt, beta, mode))
+            {
+                breaks.push_back
+                (
+                    BreakEvent
+                    {
+                        time, x[i] + k.armA, k.n, mode,
+                        p.id[i], p.id[j], eventPressure
+                    }
+                );
+                b.alive = 0;
+                c.bond = -1;
+                ++broken;
+            }
+            else
+            {
+                F += b.fn*k.n + b.fs;
+                M = b.mn*k.n + b.ms;
+            }
+        }
+
+        f[j] += F;
+        f[i] -= F;
+        m[j] += cross(k.armB, F) + M;
+        m[i] -= cross(k.armA, F) + M;
+    }
+    return broken;
+}
+
+} // namespace
+
+
+std::size_t pairForces
+(
+    Particles& p,
+    std::vector<Pair>& pairs,
+    std::vector<Vec3>& rolling,
+    std::vector<models::Bond>& bonds,
+    const models::ContactStiffness& stiffness,
+    const ContactParameters& contact,
+    double momentFactor,
+    double dt,
+    double time,
+    double eventPressure,
+    std::vector<BreakEvent>& breaks
+)
+{
+    if (contact.rollingFriction > 0.0 && rolling.size() == pairs.size())
+    {
+        return pairLoop<true>
+        (
+            p, pairs, rolling, bonds, stiffness, contact, momentFactor, dt,
+            time, eventPressure, breaks
+        );
+    }
+    return pairLoop<false>
+    (
+        p, pairs, rolling, bonds, stiffness, contact, momentFactor, dt,
+        time, eventPressure, breaks
+    );
+}
+
+} // namespace kernels
+} // namespace dem
