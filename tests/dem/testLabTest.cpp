@@ -351,6 +351,23 @@ TEST_CASE("lab test: extracting particles keeps the bonds' state",
     CHECK(differ == 0);
     CHECK(copy.bonds()[3].fn == 0.25);
     CHECK(copy.bonds()[3].sigmaC == sigma3);
+    // ... and none of the loading (World::clearLoading): no walls, no
+    // contact history, time 0, new ids, the true masses
+    CHECK(copy.walls().empty());
+    CHECK(copy.pairs().empty());
+    CHECK(copy.breaks().empty());
+    CHECK(copy.time() == 0);
+    CHECK(copy.stepCount() == 0);
+    std::size_t renumbered = 0, trueMass = 0;
+    for (std::size_t i = 0; i < copy.particles().size(); ++i)
+    {
+        const Particles& P = copy.particles();
+        renumbered += P.id[i] == std::int64_t(i) && P.fixity[i] == 0;
+        trueMass += P.mass[i] == sample.particles().mass[i]
+                 && P.invMass[i] == 1.0/P.mass[i];
+    }
+    CHECK(renumbered == copy.particles().size());
+    CHECK(trueMass == copy.particles().size());
 
     // Without every other particle: only bonds with both ends kept remain
     std::vector<char> half(all.size(), 0);

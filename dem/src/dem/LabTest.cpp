@@ -623,10 +623,9 @@ double labForceRatio(const World& w)
 }
 
 
-World extractParticles(World& source, const std::vector<char>& keep)
+World extractParticles(const World& source, const std::vector<char>& keep)
 {
-    const Particles& P = source.particles();
-    if (keep.size() != P.size())
+    if (keep.size() != source.particles().size())
     {
         throw std::invalid_argument
         (
@@ -634,65 +633,18 @@ World extractParticles(World& source, const std::vector<char>& keep)
             " count"
         );
     }
-    World out
-    (
-        source.contactParameters(), source.bondParameters(),
-        source.integration(), 1
-    );
-    std::vector<std::int32_t> index(P.size(), -1);
-    for (std::size_t i = 0; i < P.size(); ++i)
+    // The one way to cut a World: removeParticles, on a copy
+    World out(source);
+    std::vector<std::int32_t> drop;
+    for (std::size_t i = 0; i < keep.size(); ++i)
     {
         if (!keep[i])
         {
-            continue;
-        }
-        const double R = P.radius[i];
-        const double density = P.mass[i]/(4.0/3.0*pi*R*R*R);
-        const std::int32_t k = out.addParticle(P.x[i], R, density, P.v[i]);
-        out.particles().w[k] = P.w[i];
-        out.setParticleStiffness(k, P.kn[i], P.ks[i]);
-        index[i] = k;
-    }
-
-    // Bonds: made by addBond (sorted), then given the source's state. The
-    // index map keeps order, so i < j and the load signs carry over.
-    std::vector<std::pair<std::uint64_t, std::size_t>> from;
-    const std::vector<models::Bond>& sb = source.bonds();
-    for (std::size_t b = 0; b < sb.size(); ++b)
-    {
-        const models::Bond& s = sb[b];
-        if (s.alive && index[s.i] >= 0 && index[s.j] >= 0)
-        {
-            std::int32_t i = index[s.i], j = index[s.j];
-            if (out.addBond(i, j))
-            {
-                from.emplace_back(pairKey(std::min(i, j), std::max(i, j)), b);
-            }
+            drop.push_back(std::int32_t(i));
         }
     }
-    std::sort(from.begin(), from.end());
-    for (models::Bond& b : out.bonds())
-    {
-        const std::uint64_t key = pairKey(b.i, b.j);
-        const auto it = std::lower_bound
-        (
-            from.begin(), from.end(), std::make_pair(key, std::size_t(0))
-        );
-        if (it == from.end() || it->first != key)
-        {
-            continue;
-        }
-        const models::Bond& s = sb[it->second];
-        const std::int32_t i = b.i, j = b.j;
-        b = s;
-        b.i = i;
-        b.j = j;
-        if (index[s.i] > index[s.j])
-        {
-            b.fs = -b.fs;   // A and B swapped: loads on B change sign
-            b.ms = -b.ms;
-        }
-    }
+    out.removeParticles(drop);
+    out.clearLoading();
     return out;
 }
 

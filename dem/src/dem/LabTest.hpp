@@ -240,8 +240,9 @@ double fitLine
 
 //- A new world holding the particles with keep[i] != 0 (index order kept)
 //  and the intact bonds between them with their loads and strengths; no
-//  walls, no fixities, contacts without shear history, time 0, new ids
-World extractParticles(World& source, const std::vector<char>& keep);
+//  walls, no fixities, contacts without shear history, time 0, new ids:
+//  a copy, World::removeParticles, World::clearLoading
+World extractParticles(const World& source, const std::vector<char>& keep);
 
 //- Mean |unbalanced force| / mean |contact and bond normal force| [-];
 //  infinity without contacts. The world must be initialised.

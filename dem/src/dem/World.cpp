@@ -299,8 +299,8 @@ bool World::addBond(std::int32_t i, std::int32_t j)
         b, p_.radius[i], p_.radius[j], bond_.radiusMultiplier,
         bond_.modulus, bond_.stiffnessRatio
     );
-    // The radius range of the groups, cached: extractParticles adds every
-    // bond of a sample one by one
+    // The radius range of the groups, cached: a caller may add a sample's
+    // bonds one by one
     if (bond_.strengthGroups > 1 && !radiusRangeValid_)
     {
         radiusMin_ = *std::min_element(p_.radius.begin(), p_.radius.end());
@@ -517,6 +517,39 @@ std::size_t World::removeParticles(const std::vector<std::int32_t>& indices)
     }
     valid_ = false;
     return removed;
+}
+
+
+void World::clearLoading()
+{
+    walls_.clear();
+    wallPairs_.clear();
+    wallPoint0_.clear();
+    symmetryPlanes_.clear();
+    breaks_.clear();
+    pairs_.clear();
+    rolling_.clear();
+    compactBonds();
+    nBonds_ = bonds_.size();
+    const std::size_t n = p_.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        p_.f[i] = p_.m[i] = Vec3{0, 0, 0};
+        p_.fluidForce[i] = p_.fluidMoment[i] = Vec3{0, 0, 0};
+        p_.invMass[i] = 1.0/p_.mass[i];
+        p_.invInertia[i] = 1.0/(0.4*p_.mass[i]*p_.radius[i]*p_.radius[i]);
+        p_.fixity[i] = Fixity::free;
+        p_.symmetry[i] = 0;
+        p_.id[i] = std::int64_t(i);
+    }
+    nextId_ = std::int64_t(n);
+    x0_.clear();
+    maxDisplacement2_ = wallDisplacement_ = 0.0;
+    skin_ = dt_ = time_ = eventPressure_ = 0.0;
+    nScaled_ = 0;
+    stats_ = WorldStatistics();
+    valid_ = sorted_ = false;
+    radiusRangeValid_ = false;
 }
 
 

@@ -141,6 +141,15 @@ public:
     //  range, lists out of (i, j) order.
     void restore(WorldState&& state);
 
+    //- Start again with no loading: walls, symmetry planes, the contacts'
+    //  history (pairs, rolling moments), the break log, fixities,
+    //  symmetry bits, external and contact forces and density scaling are
+    //  removed; time, step and rebuild counts go back to 0 and the ids are
+    //  renumbered 0..n-1 in index order. Positions, velocities, spins,
+    //  radii, masses, stiffnesses and the intact bonds with their loads
+    //  and strengths stay (with removeParticles: extractParticles).
+    void clearLoading();
+
     //- Build neighbour lists and the time step; called by step() if needed
     void initialise();
 
