@@ -16,6 +16,8 @@ option(BPMFOAM_TESTS "Build the Catch2 tests" ON)
 
 add_library(dem SHARED
     src/dem/World.cpp
+    src/dem/BondStore.cpp
+    src/dem/PairList.cpp
     src/dem/kernels/Integration.cpp
     src/dem/kernels/PairForces.cpp
     src/dem/kernels/TimeStep.cpp

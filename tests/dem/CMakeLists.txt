@@ -5,6 +5,7 @@ add_executable(demTests
     main.cpp
     testContact.cpp
     testBond.cpp
+    testBondStore.cpp
     testBondStrength.cpp
     testNeighbour.cpp
     testWorld.cpp

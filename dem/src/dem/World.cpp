@@ -1,4 +1,5 @@
 #include "dem/World.hpp"
+#include "dem/Permute.hpp"
 #include "dem/kernels/Integration.hpp"
 #include "dem/kernels/PairForces.hpp"
 #include "dem/kernels/TimeStep.hpp"
@@ -39,16 +40,6 @@ inline std::uint64_t spreadBits(std::uint64_t v)
     return v;
 }
 
-template<class T>
-void permute(std::vector<T>& a, const std::vector<std::int32_t>& order)
-{
-    std::vector<T> b(a.size());
-    for (std::size_t k = 0; k < order.size(); ++k)
-    {
-        b[k] = a[order[k]];
-    }
-    a.swap(b);
-}
 
 // Particles::forEachArray must name every array: a new one changes this
 static_assert
@@ -222,7 +213,8 @@ std::size_t World::bondContacts()
     (
         bond_.cohesion, bond_.cohesionStd, bond_.strengthDistribution
     );
-    auto existing = bonds_.begin();
+    const std::vector<models::Bond>& rows = bonds_.rows();
+    auto existing = rows.begin();
     for (const std::uint64_t key : keys)
     {
         const auto i = std::int32_t(key >> 32);
@@ -232,13 +224,13 @@ std::size_t World::bondContacts()
         {
             continue;
         }
-        while (existing != bonds_.end() && pairKey(existing->i, existing->j) < key)
+        while (existing != rows.end() && pairKey(existing->i, existing->j) < key)
         {
             ++existing;
         }
         if
         (
-            existing != bonds_.end() && existing->alive
+            existing != rows.end() && existing->alive
          && pairKey(existing->i, existing->j) == key
         )
         {
@@ -256,16 +248,7 @@ std::size_t World::bondContacts()
         b.tanPhi = tanPhi;
         made.push_back(b);
     }
-    bonds_.insert(bonds_.end(), made.begin(), made.end());
-    std::stable_sort
-    (
-        bonds_.begin(), bonds_.end(),
-        [](const models::Bond& a, const models::Bond& b)
-        {
-            return pairKey(a.i, a.j) < pairKey(b.i, b.j);
-        }
-    );
-    nBonds_ += made.size();
+    bonds_.insert(made);
     valid_ = false;
     return made.size();
 }
@@ -281,13 +264,7 @@ bool World::addBond(std::int32_t i, std::int32_t j)
     {
         std::swap(i, j);
     }
-    const std::uint64_t key = pairKey(i, j);
-    auto it = std::lower_bound
-    (
-        bonds_.begin(), bonds_.end(), key,
-        [](const models::Bond& b, std::uint64_t k) { return pairKey(b.i, b.j) < k; }
-    );
-    if (it != bonds_.end() && pairKey(it->i, it->j) == key && it->alive)
+    if (bonds_.bonded(i, j))
     {
         return false;
     }
@@ -323,8 +300,7 @@ bool World::addBond(std::int32_t i, std::int32_t j)
         rMin, rMax
     );
     b.tanPhi = std::tan(bond_.frictionAngle);
-    bonds_.insert(it, b);
-    ++nBonds_;
+    bonds_.insert(b);
     valid_ = false;
     return true;
 }
@@ -357,7 +333,7 @@ void World::drawStrengths
 
 void World::breakBond(std::size_t b, models::BreakMode mode)
 {
-    const models::Bond& bond = bonds_.at(b);
+    const models::Bond& bond = bonds_.rows().at(b);
     if (!bond.alive)
     {
         return;
@@ -382,23 +358,13 @@ void World::breakBond(std::size_t b, models::BreakMode mode)
 
 void World::deleteBond(std::size_t b)
 {
-    models::Bond& bond = bonds_.at(b);
+    const models::Bond& bond = bonds_.rows().at(b);
     if (!bond.alive)
     {
         return;
     }
-    bond.alive = 0;
-    --nBonds_;
-    const std::uint64_t key = pairKey(bond.i, bond.j);
-    auto it = std::lower_bound
-    (
-        pairs_.begin(), pairs_.end(), key,
-        [](const Pair& p, std::uint64_t k) { return pairKey(p.i, p.j) < k; }
-    );
-    if (it != pairs_.end() && pairKey(it->i, it->j) == key)
-    {
-        it->bond = -1;
-    }
+    bonds_.markBroken(b);
+    pairs_.unlinkBond(bond.i, bond.j);
 }
 
 
@@ -449,59 +415,8 @@ std::size_t World::removeParticles(const std::vector<std::int32_t>& indices)
     compact(x0_);
 
     // The index map is monotone, so (i, j) order is preserved
-    auto gone = [&](std::int32_t i, std::int32_t j)
-    {
-        return newIndex[i] < 0 || newIndex[j] < 0;
-    };
-    bonds_.erase
-    (
-        std::remove_if
-        (
-            bonds_.begin(), bonds_.end(),
-            [&](const models::Bond& b) { return !b.alive || gone(b.i, b.j); }
-        ),
-        bonds_.end()
-    );
-    for (models::Bond& b : bonds_)
-    {
-        b.i = newIndex[b.i];
-        b.j = newIndex[b.j];
-    }
-    nBonds_ = bonds_.size();
-    if (rolling_.size() == pairs_.size() && !rolling_.empty())
-    {
-        std::size_t kept = 0;
-        for (std::size_t q = 0; q < pairs_.size(); ++q)
-        {
-            if (!gone(pairs_[q].i, pairs_[q].j))
-            {
-                pairs_[kept] = pairs_[q];
-                rolling_[kept] = rolling_[q];
-                ++kept;
-            }
-        }
-        pairs_.resize(kept);
-        rolling_.resize(kept);
-    }
-    else
-    {
-        rolling_.clear();
-        pairs_.erase
-        (
-            std::remove_if
-            (
-                pairs_.begin(), pairs_.end(),
-                [&](const Pair& c) { return gone(c.i, c.j); }
-            ),
-            pairs_.end()
-        );
-    }
-    for (Pair& c : pairs_)
-    {
-        c.i = newIndex[c.i];
-        c.j = newIndex[c.j];
-        c.bond = -1;   // relinked by the rebuild
-    }
+    bonds_.removeParticles(newIndex);
+    pairs_.removeParticles(newIndex);
     wallPairs_.erase
     (
         std::remove_if
@@ -528,9 +443,7 @@ void World::clearLoading()
     symmetryPlanes_.clear();
     breaks_.clear();
     pairs_.clear();
-    rolling_.clear();
-    compactBonds();
-    nBonds_ = bonds_.size();
+    bonds_.compact();
     const std::size_t n = p_.size();
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -562,20 +475,6 @@ void World::initialise()
     wallForces(0.0);
     updateWallMotion();
     valid_ = true;
-}
-
-
-void World::compactBonds()
-{
-    bonds_.erase
-    (
-        std::remove_if
-        (
-            bonds_.begin(), bonds_.end(),
-            [](const models::Bond& b) { return !b.alive; }
-        ),
-        bonds_.end()
-    );
 }
 
 
@@ -625,69 +524,8 @@ void World::reorder()
 
     // Remap interactions; swapping A and B reverses the normal, so the
     // stored shear force and bending moment (acting on B) change sign
-    for (models::Bond& b : bonds_)
-    {
-        b.i = newIndex[b.i];
-        b.j = newIndex[b.j];
-        if (b.i > b.j)
-        {
-            std::swap(b.i, b.j);
-            b.fs = -b.fs;
-            b.ms = -b.ms;
-        }
-    }
-    std::sort
-    (
-        bonds_.begin(), bonds_.end(),
-        [](const models::Bond& a, const models::Bond& b)
-        {
-            return pairKey(a.i, a.j) < pairKey(b.i, b.j);
-        }
-    );
-    const bool rolling = !rolling_.empty() && rolling_.size() == pairs_.size();
-    for (std::size_t q = 0; q < pairs_.size(); ++q)
-    {
-        Pair& c = pairs_[q];
-        c.i = newIndex[c.i];
-        c.j = newIndex[c.j];
-        if (c.i > c.j)
-        {
-            std::swap(c.i, c.j);
-            c.fs = -c.fs;
-            if (rolling)
-            {
-                rolling_[q] = -rolling_[q];
-            }
-        }
-    }
-    if (rolling)
-    {
-        // Sort pairs and their rolling moments together (keys are unique)
-        std::vector<std::int32_t> byKey(pairs_.size());
-        std::iota(byKey.begin(), byKey.end(), 0);
-        std::sort
-        (
-            byKey.begin(), byKey.end(),
-            [this](std::int32_t a, std::int32_t b)
-            {
-                return pairKey(pairs_[a].i, pairs_[a].j)
-                     < pairKey(pairs_[b].i, pairs_[b].j);
-            }
-        );
-        permute(pairs_, byKey);
-        permute(rolling_, byKey);
-    }
-    else
-    {
-        std::sort
-        (
-            pairs_.begin(), pairs_.end(),
-            [](const Pair& a, const Pair& b)
-            {
-                return pairKey(a.i, a.j) < pairKey(b.i, b.j);
-            }
-        );
-    }
+    bonds_.renumber(newIndex);
+    pairs_.renumber(newIndex);
     for (WallPair& c : wallPairs_)
     {
         c.p = newIndex[c.p];
@@ -727,7 +565,7 @@ void World::rebuild()
         }
     }
 
-    compactBonds();
+    bonds_.compact();
     if
     (
         !sorted_
@@ -748,57 +586,7 @@ void World::rebuild()
     search_.build(p_.x, p_.radius, skin_, keys_);
 
     // Merge: candidates U bonded pairs, carrying shear history over
-    scratchPairs_.clear();
-    scratchPairs_.reserve(keys_.size() + bonds_.size()/8 + 16);
-    const bool rolling = contact_.rollingFriction > 0;
-    scratchRolling_.clear();
-    if (rolling)
-    {
-        scratchRolling_.reserve(scratchPairs_.capacity());
-    }
-    std::size_t a = 0, b = 0, o = 0;
-    const std::size_t nk = keys_.size(), nb = bonds_.size(), no = pairs_.size();
-    while (a < nk || b < nb)
-    {
-        const std::uint64_t ka = a < nk ? keys_[a] : ~0ULL;
-        const std::uint64_t kb = b < nb ? pairKey(bonds_[b].i, bonds_[b].j) : ~0ULL;
-        const std::uint64_t k = std::min(ka, kb);
-        Pair c;
-        c.i = std::int32_t(k >> 32);
-        c.j = std::int32_t(k & 0xffffffffULL);
-        c.bond = -1;
-        c.pad_ = 0;
-        c.fs = {0, 0, 0};
-        Vec3 mr{0, 0, 0};
-        if (kb == k)
-        {
-            c.bond = std::int32_t(b);
-            ++b;
-        }
-        if (ka == k)
-        {
-            ++a;
-        }
-        while (o < no && pairKey(pairs_[o].i, pairs_[o].j) < k)
-        {
-            ++o;
-        }
-        if (o < no && pairKey(pairs_[o].i, pairs_[o].j) == k)
-        {
-            c.fs = pairs_[o].fs;
-            if (o < rolling_.size())
-            {
-                mr = rolling_[o];
-            }
-        }
-        scratchPairs_.push_back(c);
-        if (rolling)
-        {
-            scratchRolling_.push_back(mr);
-        }
-    }
-    pairs_.swap(scratchPairs_);
-    rolling_.swap(scratchRolling_);
+    pairs_.merge(keys_, bonds_.rows(), contact_.rollingFriction > 0);
 
     // Wall candidates, ordered by (particle, wall)
     std::vector<WallPair> wp;
@@ -874,7 +662,8 @@ void World::computeTimeStep()
 {
     dt_ = kernels::timeStep
     (
-        p_, contactStiffness(), pairs_, bonds_, wallPairs_, contact_,
+        p_, contactStiffness(), pairs_.rows(), bonds_.rows(), wallPairs_,
+        contact_,
         integration_, nScaled_
     );
 }
@@ -885,9 +674,10 @@ void World::computeForces(double dt)
     const std::size_t n = p_.size();
     std::fill(p_.f.begin(), p_.f.begin() + n, Vec3{0, 0, 0});
     std::fill(p_.m.begin(), p_.m.begin() + n, Vec3{0, 0, 0});
-    nBonds_ -= kernels::pairForces
+    kernels::pairForces
     (
-        p_, pairs_, rolling_, bonds_, contactStiffness(), contact_,
+        p_, pairs_.rows(), pairs_.rolling(), bonds_, contactStiffness(),
+        contact_,
         bond_.momentFactor, dt, time_, eventPressure_, breaks_
     );
 }
@@ -958,7 +748,7 @@ void World::run(std::uint64_t nSteps)
 std::size_t World::nContacts() const
 {
     std::size_t c = 0;
-    for (const Pair& q : pairs_)
+    for (const Pair& q : pairs_.rows())
     {
         const double cut = p_.radius[q.i] + p_.radius[q.j];
         if (norm2(p_.x[q.j] - p_.x[q.i]) < cut*cut)
@@ -989,9 +779,9 @@ const WorldStatistics& World::statistics() const
     (
         [&](const char*, const auto& a) { b += a.capacity()*sizeof(a[0]); }
     );
-    b += pairs_.capacity()*sizeof(Pair) + scratchPairs_.capacity()*sizeof(Pair)
+    b += pairs_.bytes()
        + keys_.capacity()*8
-       + bonds_.capacity()*sizeof(models::Bond)
+       + bonds_.bytes()
        + wallPairs_.capacity()*sizeof(WallPair)
        + search_.bytes();
     stats_.bytes = b;
@@ -1041,7 +831,7 @@ StepCounters World::counters() const
     c.maxDisplacement2 = maxDisplacement2_;
     c.wallDisplacement = wallDisplacement_;
     c.nextId = nextId_;
-    c.nBonds = nBonds_;
+    c.nBonds = bonds_.nIntact();
     c.nDensityScaled = nScaled_;
     c.steps = stats_.steps;
     c.rebuilds = stats_.rebuilds;
@@ -1060,9 +850,9 @@ WorldState World::state() const
     s.rng = random_.state();
     s.particles = p_;
     s.rebuildPositions = x0_;
-    s.pairs = pairs_;
-    s.rolling = rolling_;
-    s.bonds = bonds_;
+    s.pairs = pairs_.rows();
+    s.rolling = pairs_.rolling();
+    s.bonds = bonds_.rows();
     s.walls = walls_;
     s.rebuildWallPoints = wallPoint0_;
     s.wallPairs = wallPairs_;
@@ -1135,9 +925,8 @@ void World::restore(WorldState&& s)
     n.random_.setState(s.rng);
     n.p_ = std::move(s.particles);
     n.x0_ = std::move(s.rebuildPositions);
-    n.pairs_ = std::move(s.pairs);
-    n.rolling_ = std::move(s.rolling);
-    n.bonds_ = std::move(s.bonds);
+    n.pairs_.assign(std::move(s.pairs), std::move(s.rolling));
+    n.bonds_.assign(std::move(s.bonds), s.counters.nBonds);
     n.walls_ = std::move(s.walls);
     n.wallPoint0_ = std::move(s.rebuildWallPoints);
     n.wallPairs_ = std::move(s.wallPairs);
@@ -1151,7 +940,6 @@ void World::restore(WorldState&& s)
     n.maxDisplacement2_ = c.maxDisplacement2;
     n.wallDisplacement_ = c.wallDisplacement;
     n.nextId_ = c.nextId;
-    n.nBonds_ = c.nBonds;
     n.nScaled_ = c.nDensityScaled;
     n.stats_.steps = c.steps;
     n.stats_.rebuilds = c.rebuilds;

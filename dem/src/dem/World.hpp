@@ -14,8 +14,10 @@
 // time. Particles are re-sorted along a Morton curve for locality.
 #pragma once
 
+#include "dem/BondStore.hpp"
 #include "dem/CouplingView.hpp"
 #include "dem/Interactions.hpp"
+#include "dem/PairList.hpp"
 #include "dem/Particles.hpp"
 #include "dem/Parameters.hpp"
 #include "dem/Random.hpp"
@@ -170,12 +172,14 @@ public:
     const Particles& particles() const { return p_; }
     std::vector<Wall>& walls() { return walls_; }
     const std::vector<Wall>& walls() const { return walls_; }
-    const std::vector<models::Bond>& bonds() const { return bonds_; }
-    std::vector<models::Bond>& bonds() { return bonds_; }
-    const std::vector<Pair>& pairs() const { return pairs_; }
+    //- The bond rows (BondStore), sorted by (i, j), broken rows until the
+    //  next rebuild; loads and strengths may be changed, not the pairs
+    const std::vector<models::Bond>& bonds() const { return bonds_.rows(); }
+    std::vector<models::Bond>& bonds() { return bonds_.rows(); }
+    const std::vector<Pair>& pairs() const { return pairs_.rows(); }
     //- Rolling-resistance moment on j of each pair [N m], row for row with
     //  pairs(); empty while contact rollingFriction is 0
-    const std::vector<Vec3>& rollingMoments() const { return rolling_; }
+    const std::vector<Vec3>& rollingMoments() const { return pairs_.rolling(); }
     const std::vector<BreakEvent>& breaks() const { return breaks_; }
     const std::vector<SymmetryPlane>& symmetryPlanes() const
     {
@@ -202,7 +206,7 @@ public:
     double time() const { return time_; }
     double timeStep() const { return dt_; }
     std::uint64_t stepCount() const { return stats_.steps; }
-    std::size_t nBonds() const { return nBonds_; }
+    std::size_t nBonds() const { return bonds_.nIntact(); }
     std::size_t nContacts() const;
 
     //- Particles whose inertia density scaling raised at the last rebuild
@@ -232,7 +236,6 @@ private:
     void wallForces(double dt);
     void updateWallMotion();
     void integrate(double dt);
-    void compactBonds();
 
     ContactParameters contact_;
     BondParameters bond_;
@@ -242,16 +245,13 @@ private:
     Particles p_;
     std::vector<Wall> walls_;
     std::vector<SymmetryPlane> symmetryPlanes_;
-    std::vector<models::Bond> bonds_;   // sorted by (i, j)
-    std::vector<Pair> pairs_;           // sorted by (i, j)
-    std::vector<Vec3> rolling_;         // per pair, or empty (no rolling)
-    std::vector<Vec3> scratchRolling_;
+    BondStore bonds_;
+    PairList pairs_;
     std::vector<WallPair> wallPairs_;
     std::vector<BreakEvent> breaks_;
 
     NeighbourSearch search_;
     std::vector<std::uint64_t> keys_;   // scratch
-    std::vector<Pair> scratchPairs_;
     std::vector<Vec3> x0_;              // positions at last rebuild
     std::vector<Vec3> wallPoint0_;
     double maxDisplacement2_ = 0.0;
@@ -262,7 +262,6 @@ private:
     double time_ = 0.0;
     double eventPressure_ = 0.0;
     std::int64_t nextId_ = 0;
-    std::size_t nBonds_ = 0;
     std::size_t nScaled_ = 0;
     bool valid_ = false;
     bool sorted_ = false;

@@ -20,7 +20,7 @@ std::size_t pairLoop
     Particles& p,
     std::vector<Pair>& pairList,
     std::vector<Vec3>& rolling,
-    std::vector<models::Bond>& bonds,
+    BondStore& bonds,
     const models::ContactStiffness& contactStiffness,
     const ContactParameters& contact,
     double momentFactor,
@@ -46,6 +46,7 @@ std::size_t pairLoop
     Pair* const pairs = pairList.data();
     const std::size_t nPairs = pairList.size();
 
+    models::Bond* const bondRows = bonds.rows().data();
     std::size_t broken = 0;
     for (std::size_t q = 0; q < nPairs; ++q)
     {
@@ -97,7 +98,7 @@ std::size_t pairLoop
 
         if (c.bond >= 0)
         {
-            models::Bond& b = bonds[c.bond];
+            models::Bond& b = bondRows[c.bond];
             models::BreakMode mode;
             if (models::updateBond(b, k, (w[j] - w[i])*dt, dt, beta, mode))
             {
@@ -109,7 +110,7 @@ std::size_t pairLoop
                         p.id[i], p.id[j], eventPressure
                     }
                 );
-                b.alive = 0;
+                bonds.markBroken(std::size_t(c.bond));
                 c.bond = -1;
                 ++broken;
             }
@@ -136,7 +137,7 @@ std::size_t pairForces
     Particles& p,
     std::vector<Pair>& pairs,
     std::vector<Vec3>& rolling,
-    std::vector<models::Bond>& bonds,
+    BondStore& bonds,
     const models::ContactStiffness& stiffness,
     const ContactParameters& contact,
     double momentFactor,

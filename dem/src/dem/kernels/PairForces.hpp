@@ -11,6 +11,7 @@
 // centre). dt 0: forces of the present configuration, no increments.
 #pragma once
 
+#include "dem/BondStore.hpp"
 #include "dem/Interactions.hpp"
 #include "dem/Parameters.hpp"
 #include "dem/Particles.hpp"
@@ -26,14 +27,15 @@ namespace kernels
 {
 
 //- The pair loop; rolling: the per-pair rolling moments (used when contact
-//  rollingFriction > 0 and one per pair). Breaks are logged at time with
-//  eventPressure. Returns the number of bonds broken.
+//  rollingFriction > 0 and one per pair). A bond that breaks is marked
+//  broken in the store and logged at time with eventPressure. Returns the
+//  number of bonds broken.
 std::size_t pairForces
 (
     Particles& p,
     std::vector<Pair>& pairs,
     std::vector<Vec3>& rolling,
-    std::vector<models::Bond>& bonds,
+    BondStore& bonds,
     const models::ContactStiffness& stiffness,
     const ContactParameters& contact,
     double momentFactor,
