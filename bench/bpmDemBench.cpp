@@ -10,7 +10,7 @@
 //   granular no bonds, no damping, random velocities so that the Verlet list
 //            is rebuilt every few tens of steps.
 // The last line is `particle-steps/s: <value>`.
-#include "dem/Packing.hpp"
+#include "dem/procedures/Packing.hpp"
 #include "dem/World.hpp"
 
 #include <chrono>

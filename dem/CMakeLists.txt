@@ -22,10 +22,10 @@ add_library(dem SHARED
     src/dem/kernels/PairForces.cpp
     src/dem/kernels/TimeStep.cpp
     src/dem/kernels/WallForces.cpp
-    src/dem/Packing.cpp
-    src/dem/Genesis.cpp
-    src/dem/LabTest.cpp
-    src/dem/Microcracks.cpp
+    src/dem/procedures/Packing.cpp
+    src/dem/procedures/Genesis.cpp
+    src/dem/procedures/LabTest.cpp
+    src/dem/procedures/Microcracks.cpp
     src/dem/analysis/Dui.cpp
     src/dem/neighbour/NeighbourSearch.cpp
     src/dem/io/StateFile.cpp

@@ -147,7 +147,7 @@ SourceFiles
 #include "bpmFoamCompat.H"
 #include "dictionary.H"
 
-#include "dem/Packing.hpp"
+#include "dem/procedures/Packing.hpp"
 #include "dem/Parameters.hpp"
 #include "dem/Wall.hpp"
 

@@ -10,7 +10,7 @@ Namespace
 Description
     Readers for the genesis entries of the \c sample sub-dictionary of
     constant/demProperties (dem::InstallParameters, dem::FloaterParameters,
-    dem::BoreholeParameters; dem/src/dem/Genesis.hpp). The packing entries
+    dem::BoreholeParameters; dem/src/dem/procedures/Genesis.hpp). The packing entries
     of the same dictionary are read by bpm::readPackingParameters. Every
     value is checked; an impossible one stops with FatalIOError naming the
     file, the keyword and what was expected, before anything is computed.
@@ -102,8 +102,8 @@ SourceFiles
 
 #include "demProperties.H"
 
-#include "dem/Genesis.hpp"
-#include "dem/Packing.hpp"
+#include "dem/procedures/Genesis.hpp"
+#include "dem/procedures/Packing.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 

@@ -11,7 +11,7 @@ License
 #include "IOdictionary.H"
 #include "OSspecific.H"
 
-#include "dem/Packing.hpp"
+#include "dem/procedures/Packing.hpp"
 #include "dem/io/StateFile.hpp"
 
 #include <chrono>

@@ -10,7 +10,7 @@ Namespace
 Description
     Readers for constant/labTestProperties of bpmLabTest: the test's
     coefficients, the \c <test>Coeffs sub-dictionary, into
-    dem::LabTestParameters (dem/src/dem/LabTest.hpp). Every value is
+    dem::LabTestParameters (dem/src/dem/procedures/LabTest.hpp). Every value is
     checked; an impossible one stops with FatalIOError naming the file, the
     keyword and what was expected, before the sample is loaded.
 
@@ -67,7 +67,7 @@ SourceFiles
 #include "bpmFoamCompat.H"
 #include "dictionary.H"
 
-#include "dem/LabTest.hpp"
+#include "dem/procedures/LabTest.hpp"
 #include "dem/World.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //

@@ -45,7 +45,7 @@ SourceFiles
 
 #include "dictionary.H"
 
-#include "dem/Microcracks.hpp"
+#include "dem/procedures/Microcracks.hpp"
 #include "dem/analysis/Dui.hpp"
 
 namespace dem

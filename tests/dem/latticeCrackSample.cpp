@@ -10,7 +10,7 @@
 // events (World::breakBond, tension) and the layers from `layer` on are
 // moved by `opening` [m] along the axis: two bonded blocks, a planar crack
 // whose surface separation is exactly `opening`. opening 0: intact.
-#include "dem/Packing.hpp"
+#include "dem/procedures/Packing.hpp"
 #include "dem/World.hpp"
 #include "dem/io/StateFile.hpp"
 

@@ -1,7 +1,7 @@
 // Sample genesis (dem::generateSample, SPEC 3): determinism, porosity,
 // coordination, borehole, floating particles, locked-in stress.
-#include "dem/Genesis.hpp"
-#include "dem/Packing.hpp"
+#include "dem/procedures/Genesis.hpp"
+#include "dem/procedures/Packing.hpp"
 #include "dem/World.hpp"
 
 #include <catch2/catch.hpp>

@@ -1,10 +1,10 @@
-// Numerical lab tests (dem/src/dem/LabTest.hpp, SPEC 3): uniaxial
+// Numerical lab tests (dem/src/dem/procedures/LabTest.hpp, SPEC 3): uniaxial
 // compression against the analytic modulus of a bonded cubic lattice, the
 // rate-halving check, the Brazilian formula, direct tension against the
 // bond strength, determinism.
-#include "dem/Genesis.hpp"
-#include "dem/LabTest.hpp"
-#include "dem/Packing.hpp"
+#include "dem/procedures/Genesis.hpp"
+#include "dem/procedures/LabTest.hpp"
+#include "dem/procedures/Packing.hpp"
 #include "dem/World.hpp"
 #include "dem/io/StateFile.hpp"
 

@@ -1,6 +1,6 @@
 // DUI (paper Eq 16-19) and microcrack placement (paper section 2.5).
-#include "dem/Microcracks.hpp"
-#include "dem/Packing.hpp"
+#include "dem/procedures/Microcracks.hpp"
+#include "dem/procedures/Packing.hpp"
 #include "dem/Random.hpp"
 #include "dem/World.hpp"
 #include "dem/analysis/Dui.hpp"

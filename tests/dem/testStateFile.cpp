@@ -1,5 +1,5 @@
 // DEM state in HDF5: bit-for-bit restart, atomic writes, clean failures.
-#include "dem/Packing.hpp"
+#include "dem/procedures/Packing.hpp"
 #include "dem/World.hpp"
 #include "dem/io/StateFile.hpp"
 

@@ -1,6 +1,6 @@
 // Whole-system tests: servo walls on a bonded box, symmetry planes,
 // determinism.
-#include "dem/Packing.hpp"
+#include "dem/procedures/Packing.hpp"
 #include "dem/World.hpp"
 #include "dem/analysis/Escape.hpp"
 

@@ -78,8 +78,8 @@ Usage
 #include "calibrationProperties.H"
 #include "calibrationUpdate.H"
 
-#include "dem/Genesis.hpp"
-#include "dem/LabTest.hpp"
+#include "dem/procedures/Genesis.hpp"
+#include "dem/procedures/LabTest.hpp"
 #include "dem/World.hpp"
 
 #include <chrono>

@@ -92,7 +92,7 @@ SourceFiles
 #include "bpmFoamCompat.H"
 #include "microcrackDictionaryReaders.H"
 
-#include "dem/LabTest.hpp"
+#include "dem/procedures/LabTest.hpp"
 
 #include <string>
 

@@ -56,7 +56,7 @@ Usage
 #include "demConversions.H"
 #include "genesisDictionaryReaders.H"
 
-#include "dem/Genesis.hpp"
+#include "dem/procedures/Genesis.hpp"
 #include "dem/World.hpp"
 #include "dem/io/StateFile.hpp"
 

@@ -27,7 +27,7 @@ Description
     of the strength (and of E) is reported: SPEC 3 calls a rate slow enough
     when the strength changes by less than 2 %.
 
-    Procedures and definitions: dem/src/dem/LabTest.hpp and
+    Procedures and definitions: dem/src/dem/procedures/LabTest.hpp and
     doc/utilities/bpmLabTest.md.
 
     Output, postProcessing/labTest/<test>/:
@@ -79,7 +79,7 @@ Usage
 #include "demDictionaryReaders.H"
 #include "labTestDictionaryReaders.H"
 
-#include "dem/LabTest.hpp"
+#include "dem/procedures/LabTest.hpp"
 #include "dem/World.hpp"
 #include "dem/io/StateFile.hpp"
 

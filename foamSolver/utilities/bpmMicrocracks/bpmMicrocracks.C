@@ -53,7 +53,7 @@ Usage
 #include "microcrackDictionaryReaders.H"
 #include "demFiles.H"
 
-#include "dem/Microcracks.hpp"
+#include "dem/procedures/Microcracks.hpp"
 #include "dem/World.hpp"
 #include "dem/analysis/Dui.hpp"
 #include "dem/io/StateFile.hpp"

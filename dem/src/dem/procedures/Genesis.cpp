@@ -1,4 +1,4 @@
-#include "dem/Genesis.hpp"
+#include "dem/procedures/Genesis.hpp"
 #include "dem/World.hpp"
 #include "dem/models/LinearContact.hpp"
 #include "dem/neighbour/NeighbourSearch.hpp"

@@ -1,4 +1,4 @@
-#include "dem/LabTest.hpp"
+#include "dem/procedures/LabTest.hpp"
 #include "dem/World.hpp"
 #include "dem/models/LinearContact.hpp"
 

@@ -1,4 +1,4 @@
-#include "dem/Packing.hpp"
+#include "dem/procedures/Packing.hpp"
 #include "dem/Random.hpp"
 #include "dem/World.hpp"
 

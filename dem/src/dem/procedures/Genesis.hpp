@@ -45,7 +45,7 @@
 // Same parameters and seed: the same sample, bit for bit.
 #pragma once
 
-#include "dem/Packing.hpp"
+#include "dem/procedures/Packing.hpp"
 #include "dem/Parameters.hpp"
 #include "dem/Vec3.hpp"
 

@@ -1,4 +1,4 @@
-#include "dem/Microcracks.hpp"
+#include "dem/procedures/Microcracks.hpp"
 #include "dem/Random.hpp"
 #include "dem/World.hpp"
 
