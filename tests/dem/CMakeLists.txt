@@ -6,6 +6,7 @@ add_executable(demTests
     testContact.cpp
     testBond.cpp
     testBondStore.cpp
+    testFlatJoint.cpp
     testBondStrength.cpp
     testNeighbour.cpp
     testWorld.cpp
