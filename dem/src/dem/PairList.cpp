@@ -186,6 +186,9 @@ void PairList::merge
     }
     rows_.swap(scratch_);
     rolling_.swap(scratchRolling_);
+    // The old list is not kept between rebuilds: 40 bytes per pair
+    std::vector<Pair>().swap(scratch_);
+    std::vector<Vec3>().swap(scratchRolling_);
 }
 
 
