@@ -10,30 +10,30 @@ namespace
 {
 bool byPair(const models::Bond& a, const models::Bond& b)
 {
-    return BondStore::key(a.i, a.j) < BondStore::key(b.i, b.j);
+    return pairKey(a.i, a.j) < pairKey(b.i, b.j);
 }
 }
 
 
 bool BondStore::bonded(std::int32_t i, std::int32_t j) const
 {
-    const std::uint64_t k = key(i, j);
+    const std::uint64_t k = pairKey(i, j);
     const auto it = std::lower_bound
     (
         rows_.begin(), rows_.end(), k,
-        [](const models::Bond& b, std::uint64_t v) { return key(b.i, b.j) < v; }
+        [](const models::Bond& b, std::uint64_t v) { return pairKey(b.i, b.j) < v; }
     );
-    return it != rows_.end() && key(it->i, it->j) == k && it->alive;
+    return it != rows_.end() && pairKey(it->i, it->j) == k && it->alive;
 }
 
 
 void BondStore::insert(const models::Bond& b)
 {
-    const std::uint64_t k = key(b.i, b.j);
+    const std::uint64_t k = pairKey(b.i, b.j);
     const auto it = std::lower_bound
     (
         rows_.begin(), rows_.end(), k,
-        [](const models::Bond& r, std::uint64_t v) { return key(r.i, r.j) < v; }
+        [](const models::Bond& r, std::uint64_t v) { return pairKey(r.i, r.j) < v; }
     );
     rows_.insert(it, b);
     ++nIntact_;

@@ -10,6 +10,7 @@
 // change sign.
 #pragma once
 
+#include "dem/Interactions.hpp"
 #include "dem/models/ParallelBond.hpp"
 
 #include <cstddef>
@@ -22,12 +23,6 @@ namespace dem
 class BondStore
 {
 public:
-    //- (i, j) as one sortable key
-    static std::uint64_t key(std::int32_t i, std::int32_t j)
-    {
-        return (std::uint64_t(std::uint32_t(i)) << 32) | std::uint32_t(j);
-    }
-
     //- The rows, sorted by (i, j). Loads and strengths may be changed
     //  through the non-const access; the pair and alive may not.
     const std::vector<models::Bond>& rows() const { return rows_; }

@@ -11,6 +11,13 @@
 namespace dem
 {
 
+//- (i, j) as one key that sorts like the pair: the order of the pair list
+//  and the bond store
+inline std::uint64_t pairKey(std::int32_t i, std::int32_t j)
+{
+    return (std::uint64_t(std::uint32_t(i)) << 32) | std::uint32_t(j);
+}
+
 //- One bond failure (SPEC 2): where, when, how, between whom
 struct BreakEvent
 {

@@ -24,13 +24,13 @@ void PairList::assign(std::vector<Pair>&& rows, std::vector<Vec3>&& rolling)
 
 void PairList::unlinkBond(std::int32_t i, std::int32_t j)
 {
-    const std::uint64_t k = key(i, j);
+    const std::uint64_t k = pairKey(i, j);
     auto it = std::lower_bound
     (
         rows_.begin(), rows_.end(), k,
-        [](const Pair& p, std::uint64_t v) { return key(p.i, p.j) < v; }
+        [](const Pair& p, std::uint64_t v) { return pairKey(p.i, p.j) < v; }
     );
-    if (it != rows_.end() && key(it->i, it->j) == k)
+    if (it != rows_.end() && pairKey(it->i, it->j) == k)
     {
         it->bond = -1;
     }
@@ -65,8 +65,8 @@ void PairList::renumber(const std::vector<std::int32_t>& newIndex)
             byKey.begin(), byKey.end(),
             [this](std::int32_t a, std::int32_t b)
             {
-                return key(rows_[a].i, rows_[a].j)
-                     < key(rows_[b].i, rows_[b].j);
+                return pairKey(rows_[a].i, rows_[a].j)
+                     < pairKey(rows_[b].i, rows_[b].j);
             }
         );
         permute(rows_, byKey);
@@ -79,7 +79,7 @@ void PairList::renumber(const std::vector<std::int32_t>& newIndex)
             rows_.begin(), rows_.end(),
             [](const Pair& a, const Pair& b)
             {
-                return key(a.i, a.j) < key(b.i, b.j);
+                return pairKey(a.i, a.j) < pairKey(b.i, b.j);
             }
         );
     }
@@ -148,7 +148,7 @@ void PairList::merge
     while (a < nk || b < nb)
     {
         const std::uint64_t ka = a < nk ? keys[a] : ~0ULL;
-        const std::uint64_t kb = b < nb ? key(bondRows[b].i, bondRows[b].j) : ~0ULL;
+        const std::uint64_t kb = b < nb ? pairKey(bondRows[b].i, bondRows[b].j) : ~0ULL;
         const std::uint64_t k = std::min(ka, kb);
         Pair c;
         c.i = std::int32_t(k >> 32);
@@ -166,11 +166,11 @@ void PairList::merge
         {
             ++a;
         }
-        while (o < no && key(rows_[o].i, rows_[o].j) < k)
+        while (o < no && pairKey(rows_[o].i, rows_[o].j) < k)
         {
             ++o;
         }
-        if (o < no && key(rows_[o].i, rows_[o].j) == k)
+        if (o < no && pairKey(rows_[o].i, rows_[o].j) == k)
         {
             c.fs = rows_[o].fs;
             if (o < rolling_.size())

@@ -25,12 +25,6 @@ namespace dem
 class PairList
 {
 public:
-    //- (i, j) as one sortable key
-    static std::uint64_t key(std::int32_t i, std::int32_t j)
-    {
-        return (std::uint64_t(std::uint32_t(i)) << 32) | std::uint32_t(j);
-    }
-
     const std::vector<Pair>& rows() const { return rows_; }
     std::vector<Pair>& rows() { return rows_; }
 

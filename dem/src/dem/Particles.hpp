@@ -27,6 +27,14 @@ struct Particles
 
     std::size_t size() const { return x.size(); }
 
+    //- Inverse mass and inertia of particle i from its true mass (no
+    //  density scaling), I = 0.4 m R^2
+    void setTrueInertia(std::size_t i)
+    {
+        invMass[i] = 1.0/mass[i];
+        invInertia[i] = 1.0/(0.4*mass[i]*radius[i]*radius[i]);
+    }
+
     //- Call f(name, array) for every per-particle array above, in this
     //  order: the one list that re-sorting, removal and the state file use,
     //  so that an array added here is carried by all of them

@@ -22,10 +22,6 @@ namespace
 {
 constexpr double pi = 3.14159265358979323846;
 
-inline std::uint64_t pairKey(std::int32_t i, std::int32_t j)
-{
-    return (std::uint64_t(std::uint32_t(i)) << 32) | std::uint32_t(j);
-}
 
 
 //- Spread the low 21 bits of v to every third bit (Morton code)
@@ -155,8 +151,7 @@ void World::setRadius(std::int32_t i, double radius)
     p_.radius[i] = radius;
     radiusRangeValid_ = false;
     p_.mass[i] = mass;
-    p_.invMass[i] = 1.0/mass;
-    p_.invInertia[i] = 1.0/(0.4*mass*radius*radius);
+    p_.setTrueInertia(std::size_t(i));
     valid_ = false;
 }
 
@@ -449,8 +444,7 @@ void World::clearLoading()
     {
         p_.f[i] = p_.m[i] = Vec3{0, 0, 0};
         p_.fluidForce[i] = p_.fluidMoment[i] = Vec3{0, 0, 0};
-        p_.invMass[i] = 1.0/p_.mass[i];
-        p_.invInertia[i] = 1.0/(0.4*p_.mass[i]*p_.radius[i]*p_.radius[i]);
+        p_.setTrueInertia(i);
         p_.fixity[i] = Fixity::free;
         p_.symmetry[i] = 0;
         p_.id[i] = std::int64_t(i);

@@ -553,12 +553,16 @@ void readState(World& w, const std::string& path)
     {
         Handle g = openGroup(ctx, file, "particles");
         const Reader p{ctx, g, "/particles"};
+        // The first array (id) sets the count the others must have
         Particles& P = n.particles;
-        P.id = p.get<std::int64_t>("id");
-        const std::size_t np = P.id.size();
+        std::size_t np = std::size_t(-1);
         P.forEachArray
         (
-            [&](const char* name, auto& a) { p.into(name, a, np); }
+            [&](const char* name, auto& a)
+            {
+                p.into(name, a, np);
+                np = a.size();
+            }
         );
         n.rebuildPositions = p.vec("x0");
         if (n.counters.valid && n.rebuildPositions.size() != np)

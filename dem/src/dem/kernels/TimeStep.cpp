@@ -95,9 +95,7 @@ double timeStep
             // Scaling was switched off: back to the true inertia
             for (std::size_t i = 0; i < n; ++i)
             {
-                p.invMass[i] = 1.0/p.mass[i];
-                p.invInertia[i] =
-                    1.0/(0.4*p.mass[i]*p.radius[i]*p.radius[i]);
+                p.setTrueInertia(i);
             }
             nScaled = 0;
         }

@@ -26,11 +26,6 @@ double secondsSince(Clock::time_point t0)
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-inline std::uint64_t pairKey(std::int32_t i, std::int32_t j)
-{
-    return (std::uint64_t(std::uint32_t(i)) << 32) | std::uint32_t(j);
-}
-
 struct Box
 {
     Vec3 lo, hi;
