@@ -103,7 +103,7 @@ int main(int argc, char** argv)
     const double L = pk.hi.z - pk.lo.z;
     if (mode == "bonded")
     {
-        dem::Wall& top = world.walls()[5];
+        dem::Wall& top = world.wall(dem::BoxWall::zMax);
         top.motion = dem::Wall::Motion::velocity;
         top.velocity = {0, 0, -1e-3*L/(double(steps)*dt)};
     }
@@ -111,10 +111,12 @@ int main(int argc, char** argv)
     {
         dem::Random rng(seed + 7);
         const double vMag = 0.2*pp.rMin/(25.0*dt);
-        for (auto& v : world.particles().v)
+        for (std::size_t i = 0; i < world.particles().size(); ++i)
         {
-            v = {vMag*rng.uniform(-1, 1), vMag*rng.uniform(-1, 1),
-                 vMag*rng.uniform(-1, 1)};
+            const double vx = vMag*rng.uniform(-1, 1);
+            const double vy = vMag*rng.uniform(-1, 1);
+            const double vz = vMag*rng.uniform(-1, 1);
+            world.setVelocity(std::int32_t(i), {vx, vy, vz});
         }
     }
     world.step();

@@ -88,17 +88,19 @@ int main(int argc, char** argv)
         mp.aMax = 1e-3; mp.seed = 4;
         MicrocrackReport mr = placeMicrocracks(m, mp);
         std::printf("microcracks: deleted %zu drawn %zu bonds %zu\n", mr.deleted, mr.drawn, m.nBonds());
-        m.integration().damping = 0.1;
+        IntegrationParameters mip = m.integration();
+        mip.damping = 0.1;
+        m.setIntegration(mip);
         m.initialise();
-        Particles& P = m.particles();
-        for (std::size_t i = 0; i < P.size(); ++i)
+        const CouplingView P = m.couplingView();
+        for (std::size_t i = 0; i < P.size; ++i)
         {
             const Vec3 d = P.x[i] - Vec3{0.0045, 0.0045, 0.0055};
             P.fluidForce[i] = 2.0*d;   // N per m from the centre
         }
         m.run(quick ? 1000 : 3000);
         std::printf("loaded: t %a dt %a bonds %zu breaks %zu hash %016llx\n", m.time(), m.timeStep(), m.nBonds(), m.breaks().size(), (unsigned long long)hashWorld(m));
-        std::vector<std::int32_t> rm; for (std::int32_t i = 0; i < std::int32_t(P.size()); i += 7) rm.push_back(i);
+        std::vector<std::int32_t> rm; for (std::int32_t i = 0; i < std::int32_t(P.size); i += 7) rm.push_back(i);
         m.removeParticles(rm);
         m.run(500);
         std::printf("removed: n %zu bonds %zu breaks %zu hash %016llx\n", m.particles().size(), m.nBonds(), m.breaks().size(), (unsigned long long)hashWorld(m));

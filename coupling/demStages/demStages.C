@@ -57,13 +57,14 @@ void Foam::bpm::demStages::check(const dictionary& wallsDict) const
 void Foam::bpm::demStages::apply
 (
     const dictionary& wallsDict,
-    std::vector<dem::Wall>& walls
+    dem::World& world
 ) const
 {
-    if (walls.size() != std::size_t(wallNames_.size()))
+    if (world.walls().size() != std::size_t(wallNames_.size()))
     {
         FatalErrorInFunction
-            << "The DEM has " << label(walls.size()) << " walls; expected "
+            << "The DEM has " << label(world.walls().size())
+            << " walls; expected "
             << wallNames_.size() << ' ' << flatOutput(wallNames_)
             << exit(FatalError);
     }
@@ -75,7 +76,7 @@ void Foam::bpm::demStages::apply
 
         if (dictPtr)
         {
-            readWall(*dictPtr, walls[wi]);
+            readWall(*dictPtr, world.wall(std::size_t(wi)));
         }
     }
 }
@@ -151,9 +152,9 @@ Foam::label Foam::bpm::demStages::stageOf
 }
 
 
-void Foam::bpm::demStages::setInitial(std::vector<dem::Wall>& walls) const
+void Foam::bpm::demStages::setInitial(dem::World& world) const
 {
-    apply(initial_, walls);
+    apply(initial_, world);
 }
 
 
@@ -175,7 +176,7 @@ bool Foam::bpm::demStages::update
 (
     const scalar t,
     const scalar tolerance,
-    std::vector<dem::Wall>& walls
+    dem::World& world
 )
 {
     const label stage = stageOf(t, tolerance);
@@ -191,7 +192,7 @@ bool Foam::bpm::demStages::update
     // settings still apply to the walls it names
     for (label i = max(current_ + 1, 0); i <= stage; ++i)
     {
-        apply(walls_[i], walls);
+        apply(walls_[i], world);
         bondRequested_ = bondRequested_ || bondContacts_[i];
     }
     current_ = stage;

@@ -87,7 +87,7 @@ SourceFiles
 #include "scalarList.H"
 #include "boolList.H"
 
-#include "dem/Wall.hpp"
+#include "dem/World.hpp"
 
 #include <vector>
 
@@ -140,12 +140,8 @@ class demStages
         //  that every wall dictionary it holds reads
         void check(const dictionary& wallsDict) const;
 
-        //- Apply a walls dictionary to the walls it names
-        void apply
-        (
-            const dictionary& wallsDict,
-            std::vector<dem::Wall>& walls
-        ) const;
+        //- Apply a walls dictionary to the world's walls it names
+        void apply(const dictionary& wallsDict, dem::World& world) const;
 
 
 public:
@@ -209,7 +205,7 @@ public:
         void setCurrent(const label i);
 
         //- Apply the settings from the start to the walls
-        void setInitial(std::vector<dem::Wall>& walls) const;
+        void setInitial(dem::World& world) const;
 
         //- Enter the stage of the time step ending at t, if it is a new
         //  one, applying its wall settings. Returns true on a change; then
@@ -218,7 +214,7 @@ public:
         (
             const scalar t,
             const scalar tolerance,
-            std::vector<dem::Wall>& walls
+            dem::World& world
         );
 };
 

@@ -93,7 +93,7 @@ void readSample
             << nl;
     }
 
-    properties.stages().setInitial(world.walls());
+    properties.stages().setInitial(world);
     world.initialise();
     reportSample(world);
 }
@@ -155,7 +155,7 @@ void packSample
         }
     }
 
-    properties.stages().setInitial(world.walls());
+    properties.stages().setInitial(world);
     world.initialise();
 
     const label nParticles = label(world.particles().size());

@@ -10,7 +10,7 @@
         (
             runTime.value(),
             1e-6*runTime.deltaTValue(),
-            demWorld.walls()
+            demWorld
         )
     )
     {

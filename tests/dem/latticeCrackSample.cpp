@@ -97,13 +97,14 @@ int main(int argc, char* argv[])
                 ++nBroken;
             }
         }
-        auto& q = world.particles();
+        const auto& q = world.particles();
         for (std::size_t i = 0; i < q.size(); ++i)
         {
             if (coord(q.x[i]) > plane)
             {
-                (axis == 0 ? q.x[i].x : axis == 1 ? q.x[i].y : q.x[i].z)
-                    += opening;
+                dem::Vec3 x = q.x[i];
+                (axis == 0 ? x.x : axis == 1 ? x.y : x.z) += opening;
+                world.setPosition(std::int32_t(i), x);
             }
         }
     }

@@ -30,7 +30,7 @@ World bondedPair(double sigmaC, double tauC, const Vec3& v1, const Vec3& w1)
     world.addParticle({0, 0, 0}, R, rho, {0, 0, 0}, Fixity::fixAll);
     const std::int32_t j =
         world.addParticle({2*R, 0, 0}, R, rho, v1, Fixity::fixAll);
-    world.particles().w[j] = w1;
+    world.setSpin(j, w1);
     world.bondContacts();
     return world;
 }
@@ -181,7 +181,7 @@ TEST_CASE("bonded cantilever: tip deflection against Euler-Bernoulli",
                           k == 0 ? Fixity::fixAll : Fixity::free);
     }
     REQUIRE(world.bondContacts() == std::size_t(N));
-    world.particles().fluidForce[world.indexOf(N)] = {0, 0, -P};
+    world.setFluidLoad(world.indexOf(N), {0, 0, -P}, {0, 0, 0});
 
     const double knb = Eb/(2*R + 0.0);
     const double A = pi*R*R, I = 0.25*pi*R*R*R*R;

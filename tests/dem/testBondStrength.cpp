@@ -51,8 +51,8 @@ World drivenPair
         world.addParticle({0, 0, 0}, R, rho, {0, 0, 0}, Fixity::fixAll);
     const std::int32_t j =
         world.addParticle({2*R, 0, 0}, R, rho, vB, Fixity::fixAll);
-    world.particles().w[i] = wA;
-    world.particles().w[j] = wB;
+    world.setSpin(i, wA);
+    world.setSpin(j, wB);
     world.bondContacts();
     return world;
 }

@@ -197,8 +197,8 @@ TEST_CASE("rolling resistance: Mr = kr theta up to mu_r Rbar Fn, then holds",
         (
             {2*R - delta, 0, 0}, R, rho, {0, 0, 0}, Fixity::fixAll
         );
-        world.particles().w[a] = {0, -omega, 0};
-        world.particles().w[b] = {0, omega, 0};
+        world.setSpin(a, {0, -omega, 0});
+        world.setSpin(b, {0, omega, 0});
         const double dt = ip.timeStep;
         // Slip begins at theta_s = mMax/kr
         const auto kSlip = std::uint64_t(mMax/(kr*2*omega*dt));

@@ -100,11 +100,13 @@ World randomSample(double strength, double cohesion)
         return w;
     }();
     World w(installed);
-    for (models::Bond& b : w.bonds())
+    WorldState s = w.state();
+    for (models::Bond& b : s.bonds)
     {
         b.sigmaC = strength;
         b.cohesion = cohesion;
     }
+    w.restore(std::move(s));
     return w;
 }
 
@@ -334,7 +336,9 @@ TEST_CASE("lab test: extracting particles keeps the bonds' state",
           "[unit][labtest]")
 {
     World sample = randomSample(1e6, 2e6);
-    sample.bonds()[3].fn = 0.25;    // a load to carry over
+    WorldState s = sample.state();
+    s.bonds[3].fn = 0.25;           // a load to carry over
+    sample.restore(std::move(s));
     const double sigma3 = sample.bonds()[3].sigmaC;
     std::vector<char> all(sample.particles().size(), 1);
     World copy = extractParticles(sample, all);

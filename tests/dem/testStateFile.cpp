@@ -60,11 +60,11 @@ World loadedBox
     world.bondContacts();
     for (int k = 0; k < 4; ++k)
     {
-        world.walls()[k].motion = Wall::Motion::servo;
-        world.walls()[k].targetStress = 2e5;
+        world.wall(std::size_t(k)).motion = Wall::Motion::servo;
+        world.wall(std::size_t(k)).targetStress = 2e5;
     }
-    world.walls()[5].motion = Wall::Motion::velocity;
-    world.walls()[5].velocity = {0, 0, -0.2};
+    world.wall(BoxWall::zMax).motion = Wall::Motion::velocity;
+    world.wall(BoxWall::zMax).velocity = {0, 0, -0.2};
     world.addSymmetryPlane(SymmetryPlane{pk.lo, {1, 0, 0}});
     world.setEventPressure(1.5e6);
     return world;

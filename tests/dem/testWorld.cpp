@@ -76,8 +76,9 @@ TEST_CASE("servo walls hold a set stress on a bonded box within 1 %",
     const Packing pk = smallBox(2);
     World world = bondedBox(pk, 2);
     const double target = 1e6;
-    for (Wall& W : world.walls())
+    for (std::size_t k = 0; k < world.walls().size(); ++k)
     {
+        Wall& W = world.wall(k);
         W.motion = Wall::Motion::servo;
         W.targetStress = target;
         W.maxSpeed = 0.05;
@@ -117,7 +118,7 @@ TEST_CASE("symmetry plane: touching particles keep zero normal velocity",
     World world(cp, BondParameters{}, ip);
     world.addParticle({0.0, 0, 0}, 1e-3, 2600, {1, 2, 3});
     world.addParticle({5e-3, 0, 0}, 1e-3, 2600, {1, 2, 3});
-    world.particles().w[0] = {4, 5, 6};
+    world.setSpin(0, {4, 5, 6});
     world.addSymmetryPlane(SymmetryPlane{{0.5e-3, 0, 0}, {1, 0, 0}});
     world.run(10);
     const Particles& P = world.particles();
@@ -135,7 +136,7 @@ TEST_CASE("same seed gives bit-identical runs", "[unit][determinism]")
     {
         const Packing pk = smallBox(seed);
         World world = bondedBox(pk, seed);
-        Wall& top = world.walls()[5];
+        Wall& top = world.wall(BoxWall::zMax);
         top.motion = Wall::Motion::velocity;
         top.velocity = {0, 0, -0.05};
         world.run(1500);
@@ -170,7 +171,7 @@ TEST_CASE("a non-finite state stops the run with the particle's id",
     world.addParticle({0, 0, 0}, 1e-3, 2600);
     world.addParticle({5e-3, 0, 0}, 1e-3, 2600);
     world.run(5);
-    world.particles().fluidForce[world.indexOf(1)] = {std::nan(""), 0, 0};
+    world.setFluidLoad(world.indexOf(1), {std::nan(""), 0, 0}, {0, 0, 0});
     CHECK_THROWS_WITH(world.run(5), Catch::Contains("particle id 1"));
 }
 
@@ -193,8 +194,8 @@ TEST_CASE("escape: a particle beyond the margin outside a wall is found",
     lo.normal = {1, 0, 0};
     hi.point = {7e-3, 0, 0};
     hi.normal = {-1, 0, 0};
-    world.walls().push_back(lo);
-    world.walls().push_back(hi);
+    world.addWall(lo);
+    world.addWall(hi);
 
     const auto e = findEscape(world.particles(), world.walls(), 1e-3);
     CHECK(e.particle == world.indexOf(2));
@@ -204,7 +205,9 @@ TEST_CASE("escape: a particle beyond the margin outside a wall is found",
     CHECK(findEscape(world.particles(), world.walls(), 2.5e-3).particle == -1);
 
     // A non-finite position counts as outside
-    world.particles().x[world.indexOf(0)].x = std::nan("");
+    Vec3 x0 = world.particles().x[world.indexOf(0)];
+    x0.x = std::nan("");
+    world.setPosition(world.indexOf(0), x0);
     const auto f = findEscape(world.particles(), world.walls(), 1e-2);
     CHECK(f.particle == world.indexOf(0));
 }
@@ -244,8 +247,10 @@ TEST_CASE("density scaling: same quasi-static answer with a larger step",
     auto travel = [&](bool scaling, double& dt, std::size_t& nScaled)
     {
         World world = bondedBox(pk, 9);
-        world.integration().densityScaling = scaling;
-        Wall& top = world.walls()[5];
+        IntegrationParameters ip = world.integration();
+        ip.densityScaling = scaling;
+        world.setIntegration(ip);
+        Wall& top = world.wall(BoxWall::zMax);
         top.motion = Wall::Motion::servo;
         top.targetStress = 1e6;
         top.maxSpeed = 0.05;
@@ -286,7 +291,7 @@ TEST_CASE("removing particles keeps the rest, their bonds and history",
 {
     const Packing pk = smallBox(4);
     World world = bondedBox(pk, 4);
-    Wall& top = world.walls()[5];
+    Wall& top = world.wall(BoxWall::zMax);
     top.motion = Wall::Motion::velocity;
     top.velocity = {0, 0, -0.05};
     world.run(200);
@@ -346,17 +351,21 @@ TEST_CASE("every per-particle array follows its particle through removal "
     // every value back with its id.
     const Packing pk = smallBox(6);
     World world = bondedBox(pk, 6);
-    world.integration().sortInterval = 1;
-    Particles& P = world.particles();
-    for (std::size_t i = 0; i < P.size(); ++i)
+    IntegrationParameters ip = world.integration();
+    ip.sortInterval = 1;
+    world.setIntegration(ip);
+    WorldState s = world.state();
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
     {
-        const double t = double(P.id[i]);
-        P.fluidForce[i] = {t, -t, 2*t};
-        P.fluidMoment[i] = {3*t, t, -t};
-        P.kn[i] = 1e5 + t;
-        P.ks[i] = 2e5 + t;
-        P.w[i] = {1e-3*t, 0, 0};
+        const double t = double(s.particles.id[i]);
+        s.particles.fluidForce[i] = {t, -t, 2*t};
+        s.particles.fluidMoment[i] = {3*t, t, -t};
+        s.particles.kn[i] = 1e5 + t;
+        s.particles.ks[i] = 2e5 + t;
+        s.particles.w[i] = {1e-3*t, 0, 0};
     }
+    world.restore(std::move(s));
+    const Particles& P = world.particles();
     // Per id: the bytes of every array but f and m (initialise recomputes
     // the forces)
     const auto rows = [](const World& w)
@@ -455,4 +464,69 @@ TEST_CASE("breakBond records a break event like a step's", "[unit]")
     // A broken bond is not broken again
     world.breakBond(0, models::BreakMode::shear);
     CHECK(world.breaks().size() == 1);
+}
+
+TEST_CASE("named mutators: each changes what it names and no more",
+          "[unit][mutators]")
+{
+    // Two spheres far apart (no contact), no damping, a fixed step: the
+    // law of motion is v += F/m dt, x += v dt, exact to round-off
+    IntegrationParameters ip;
+    ip.damping = 0.0;
+    ip.timeStep = 1e-6;
+    World world(ContactParameters{}, BondParameters{}, ip);
+    const std::int32_t a = world.addParticle({0, 0, 0}, 1e-3, 2600);
+    const std::int32_t b = world.addParticle({1e-2, 0, 0}, 1e-3, 2600);
+    const double m = world.particles().mass[a];
+
+    world.setVelocity(a, {1, 0, 0});
+    world.setFixity(b, Fixity::fixAll);
+    world.setVelocity(b, {0, 2, 0});
+    world.setSpin(b, {0, 0, 3});
+    world.run(10);
+    const Particles& P = world.particles();
+    const std::int32_t ia = world.indexOf(0), ib = world.indexOf(1);
+    CHECK(P.x[ia].x == Approx(10*1e-6).epsilon(1e-12));
+    CHECK(P.v[ib].y == 2.0);        // a fixed particle keeps its velocity
+    CHECK(P.w[ib].z == 3.0);
+    CHECK(P.x[ib].y == Approx(10*2e-6).epsilon(1e-12));
+
+    // A fluid load accelerates by F/m
+    world.setFluidLoad(ia, {2e-3, 0, 0}, {0, 0, 0});
+    world.run(1);
+    CHECK(P.v[ia].x == Approx(1.0 + 2e-3/m*1e-6).epsilon(1e-14));
+
+    // Gravity through setIntegration acts from the next step on
+    IntegrationParameters g = world.integration();
+    g.gravity = {0, 0, -9.81};
+    world.setIntegration(g);
+    world.setFluidLoad(ia, {0, 0, 0}, {0, 0, 0});
+    world.run(1);
+    CHECK(world.integration().gravity.z == -9.81);
+    CHECK(P.v[world.indexOf(0)].z == Approx(-9.81e-6).epsilon(1e-12));
+    CHECK(P.v[world.indexOf(1)].z == 0.0);    // fixed: gravity does not move it
+
+    // A particle put into contact is in contact at the next step
+    CHECK(world.nContacts() == 0);
+    const Vec3 xb = P.x[world.indexOf(1)];
+    world.setPosition(world.indexOf(0), xb - Vec3{1.99e-3, 0, 0});
+    world.run(1);
+    CHECK(world.nContacts() == 1);
+
+    // Walls: one at a time by index or box name; removeWalls drops them
+    // with their contacts and the run goes on without them
+    Wall lo;
+    lo.point = {-5e-3, 0, 0};
+    lo.normal = {1, 0, 0};
+    world.addWall(lo);
+    world.wall(0).motion = Wall::Motion::velocity;
+    world.wall(0).velocity = {1e-3, 0, 0};
+    world.run(2);
+    CHECK(world.walls()[0].point.x == Approx(-5e-3 + 2e-9).epsilon(1e-12));
+    CHECK_THROWS_AS(world.wall(BoxWall::xMax), std::out_of_range);
+    world.removeWalls();
+    CHECK(world.walls().empty());
+    world.run(2);
+    CHECK(world.stepCount() == 17);
+    CHECK_THROWS_AS(world.wall(0), std::out_of_range);
 }

@@ -156,6 +156,68 @@ void World::setRadius(std::int32_t i, double radius)
 }
 
 
+void World::setPosition(std::int32_t i, const Vec3& x)
+{
+    p_.x.at(std::size_t(i)) = x;
+    valid_ = false;
+}
+
+
+void World::setVelocity(std::int32_t i, const Vec3& v)
+{
+    p_.v.at(std::size_t(i)) = v;
+}
+
+
+void World::setSpin(std::int32_t i, const Vec3& w)
+{
+    p_.w.at(std::size_t(i)) = w;
+}
+
+
+void World::setFixity(std::int32_t i, std::uint8_t fixity)
+{
+    p_.fixity.at(std::size_t(i)) = fixity;
+}
+
+
+void World::setFluidLoad
+(
+    std::int32_t i, const Vec3& force, const Vec3& moment
+)
+{
+    p_.fluidForce.at(std::size_t(i)) = force;
+    p_.fluidMoment.at(std::size_t(i)) = moment;
+}
+
+
+void World::freeParticles()
+{
+    for (std::size_t i = 0; i < p_.size(); ++i)
+    {
+        p_.fixity[i] = Fixity::free;
+        p_.fluidForce[i] = Vec3{0, 0, 0};
+        p_.fluidMoment[i] = Vec3{0, 0, 0};
+    }
+}
+
+
+void World::setIntegration(const IntegrationParameters& integration)
+{
+    integration_ = integration;
+    valid_ = false;
+}
+
+
+void World::removeWalls()
+{
+    walls_.clear();
+    wallPairs_.clear();
+    wallPoint0_.clear();
+    valid_ = false;
+}
+
+
 std::int32_t World::addWall(const Wall& wall)
 {
     Wall w = wall;

@@ -111,7 +111,40 @@ public:
     //- Change a radius keeping density; neighbour lists are rebuilt
     void setRadius(std::int32_t i, double radius);
 
+    //- Position of particle i [m]; the next step re-initialises (the
+    //  forces are those of the old position until then)
+    void setPosition(std::int32_t i, const Vec3& x);
+
+    //- Translational [m/s] and angular [rad/s] velocity of particle i
+    void setVelocity(std::int32_t i, const Vec3& v);
+    void setSpin(std::int32_t i, const Vec3& w);
+
+    //- Degrees of freedom particle i keeps fixed (Fixity bits): a fixed
+    //  degree keeps its velocity or spin
+    void setFixity(std::int32_t i, std::uint8_t fixity);
+
+    //- Fluid force [N] and moment [N m] on particle i (a coupling writes
+    //  the forces of all through couplingView())
+    void setFluidLoad(std::int32_t i, const Vec3& force, const Vec3& moment);
+
+    //- Every particle free, with no fluid force or moment
+    void freeParticles();
+
+    //- Integration settings (damping, time step, skin, gravity, density
+    //  scaling, re-sort interval); the next step re-initialises
+    void setIntegration(const IntegrationParameters& integration);
+
     std::int32_t addWall(const Wall& wall);
+
+    //- One wall's settings: motion, velocity, servo target and gains,
+    //  friction, position. The number of walls changes only by addWall and
+    //  removeWalls; call initialise() after moving a wall.
+    Wall& wall(std::size_t k) { return walls_.at(k); }
+    Wall& wall(BoxWall k) { return wall(wallIndex(k)); }
+
+    //- Remove every wall with its contacts (the next step re-initialises)
+    void removeWalls();
+
     void addSymmetryPlane(const SymmetryPlane& plane);
 
     //- Bond every pair with gap <= gapTolerance; strengths drawn from the
@@ -168,14 +201,11 @@ public:
     //- What a fluid coupling reads and writes (CouplingView.hpp)
     CouplingView couplingView() { return dem::couplingView(p_); }
     CouplingView couplingView() const { return dem::couplingView(p_); }
-    Particles& particles() { return p_; }
     const Particles& particles() const { return p_; }
-    std::vector<Wall>& walls() { return walls_; }
     const std::vector<Wall>& walls() const { return walls_; }
     //- The bond rows (BondStore), sorted by (i, j), broken rows until the
-    //  next rebuild; loads and strengths may be changed, not the pairs
+    //  next rebuild
     const std::vector<models::Bond>& bonds() const { return bonds_.rows(); }
-    std::vector<models::Bond>& bonds() { return bonds_.rows(); }
     const std::vector<Pair>& pairs() const { return pairs_.rows(); }
     //- Rolling-resistance moment on j of each pair [N m], row for row with
     //  pairs(); empty while contact rollingFriction is 0
@@ -193,9 +223,7 @@ public:
         return {contact_, p_.radius.data(), p_.kn.data(), p_.ks.data()};
     }
     const BondParameters& bondParameters() const { return bond_; }
-    IntegrationParameters& integration() { return integration_; }
     const IntegrationParameters& integration() const { return integration_; }
-    Random& random() { return random_; }
     const Random& random() const { return random_; }
     const std::vector<WallPair>& wallPairs() const { return wallPairs_; }
     //- Positions and wall points at the last neighbour-list rebuild

@@ -375,7 +375,7 @@ World generateSample
     {
         for (int k = 0; k < 6; ++k)
         {
-            Wall& W = w.walls()[k];
+            Wall& W = w.wall(std::size_t(k));
             W.motion = Wall::Motion::servo;
             W.targetStress = params.install.stress;
             W.maxSpeed = params.install.maxSpeed;
@@ -405,7 +405,7 @@ World generateSample
     // growth step and up to the cap. Returns the number grown.
     auto growFloaters = [&](std::size_t& nFloaters) -> std::size_t
     {
-        Particles& P = w.particles();
+        const Particles& P = w.particles();
         const std::vector<int> count = contactCounts(w, true);
         const std::size_t n = P.size();
         std::vector<std::int32_t> slot(n, -1);
@@ -483,7 +483,7 @@ World generateSample
     {
         for (int k = 0; k < 6; ++k)
         {
-            Wall& W = w.walls()[k];
+            Wall& W = w.wall(std::size_t(k));
             W.motion = on ? Wall::Motion::servo : Wall::Motion::fixed;
             W.velocity = Vec3{0, 0, 0};
         }

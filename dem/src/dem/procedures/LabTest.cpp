@@ -157,7 +157,7 @@ double maxRadius(const World& w)
 //  world's next rebuild when the test runs without density scaling)
 void applyIntegration(World& w, const LabTestParameters& p)
 {
-    IntegrationParameters& ip = w.integration();
+    IntegrationParameters ip = w.integration();
     if (p.damping >= 0)
     {
         ip.damping = p.damping;
@@ -167,13 +167,8 @@ void applyIntegration(World& w, const LabTestParameters& p)
         ip.densityScaling = p.densityScaling > 0;
     }
     ip.gravity = Vec3{0, 0, 0};
-    Particles& P = w.particles();
-    for (std::size_t i = 0; i < P.size(); ++i)
-    {
-        P.fixity[i] = Fixity::free;
-        P.fluidForce[i] = Vec3{0, 0, 0};
-        P.fluidMoment[i] = Vec3{0, 0, 0};
-    }
+    w.setIntegration(ip);
+    w.freeParticles();
 }
 
 //- Phase 1: cycle the free sample until it is in equilibrium
@@ -439,8 +434,8 @@ void startPlatens
     World& w, int bottom, const LabTestParameters& p, LabTestResult& r
 )
 {
-    Wall& B = w.walls()[bottom];
-    Wall& T = w.walls()[bottom + 1];
+    Wall& B = w.wall(std::size_t(bottom));
+    Wall& T = w.wall(std::size_t(bottom + 1));
     r.length = T.point.z - B.point.z;
     r.strainRate = p.strainRate;
     r.platenSpeed = 0.5*p.strainRate*r.length;
@@ -667,26 +662,26 @@ LabTestResult uniaxialCompression
         // PFC's procedure: the box's zMin and zMax walls are the platens,
         // in contact from the genesis; the other walls are moved out of
         // reach (removing them would renumber the wall contacts)
-        std::vector<Wall>& W = w.walls();
         const double far = 10.0*norm(box.hi - box.lo);
-        for (std::size_t k = 0; k < W.size(); ++k)
+        for (std::size_t k = 0; k < w.walls().size(); ++k)
         {
-            W[k].motion = Wall::Motion::fixed;
-            W[k].velocity = Vec3{0, 0, 0};
+            Wall& W = w.wall(k);
+            W.motion = Wall::Motion::fixed;
+            W.velocity = Vec3{0, 0, 0};
             if (k != 4 && k != 5)
             {
-                W[k].point -= far*W[k].normal;
+                W.point -= far*W.normal;
             }
             else
             {
-                W[k].friction = platenFriction(p, r);
+                W.friction = platenFriction(p, r);
             }
         }
         release(w, p, r);
     }
     else
     {
-        w.walls().clear();
+        w.removeWalls();
         release(w, p, r);
         bottom = addPlatens(w, box);
     }
@@ -724,7 +719,7 @@ LabTestResult directTension
     World w(sample);
     const Box box = sampleBox(w);
     setPrismSection(r, box);
-    w.walls().clear();
+    w.removeWalls();
     applyIntegration(w, p);
     release(w, p, r);
     say(releaseLine(r));
@@ -748,7 +743,7 @@ LabTestResult directTension
     r.strainRate = p.strainRate;
     r.platenSpeed = 0.5*p.strainRate*r.length;
     const double zMid = 0.5*(zLo + zHi);
-    Particles& P = w.particles();
+    const Particles& P = w.particles();
     for (std::size_t i = 0; i < P.size(); ++i)
     {
         const double z = P.x[i].z;
@@ -756,9 +751,10 @@ LabTestResult directTension
             z < zLo + r.gripDepth ? 0 : (z > zHi - r.gripDepth ? 1 : -1);
         if (bonded[i] && grip >= 0)
         {
-            P.fixity[i] = Fixity::fixAll;
-            P.v[i] = Vec3{0, 0, grip ? r.platenSpeed : -r.platenSpeed};
-            P.w[i] = Vec3{0, 0, 0};
+            const auto k = std::int32_t(i);
+            w.setFixity(k, Fixity::fixAll);
+            w.setVelocity(k, Vec3{0, 0, grip ? r.platenSpeed : -r.platenSpeed});
+            w.setSpin(k, Vec3{0, 0, 0});
             ++r.nGrip[grip];
         }
     }

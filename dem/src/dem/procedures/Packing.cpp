@@ -211,7 +211,7 @@ Packing packBox(const PackingParameters& params)
     for (int stage = 1; stage <= nStage + 2; ++stage)
     {
         const double s = std::min(1.0, s0 + (1.0 - s0)*double(stage)/nStage);
-        Particles& P = world.particles();
+        const Particles& P = world.particles();
         for (std::size_t i = 0; i < P.size(); ++i)
         {
             // radius by persistent id (indices are re-sorted)
