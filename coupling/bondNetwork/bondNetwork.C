@@ -57,9 +57,15 @@ void Foam::bpm::bondNetwork::update(const dem::World& world)
         indexOf.insert(label(id[i]), label(i));
     }
 
+    // A flat joint's face is a crack when its last bonded element breaks
+    // (last); the partial breaks before it leave the face bonded
     label nBroken = 0;
     for (const auto& e : breaks)
     {
+        if (!e.last)
+        {
+            continue;
+        }
         const auto a = indexOf.cfind(label(e.idA));
         const auto b = indexOf.cfind(label(e.idB));
         if (a.found() && b.found())

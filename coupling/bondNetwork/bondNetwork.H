@@ -13,6 +13,9 @@ Description
     the particle order of the last couplingParticles::update (libdem's
     present order). Bonds deleted for natural microcracks (SPEC 4) are in
     neither list: they are sealed and do not conduct (the paper, 2.5).
+    A flat joint (doc/models/flatJoint.md) is intact while any element of
+    its face is bonded and broken at the break of its last element (the
+    event flagged last); its partial breaks are in neither list.
 
     A broken bond whose particle has been removed is dropped.
 

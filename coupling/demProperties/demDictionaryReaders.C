@@ -28,6 +28,14 @@ Foam::bpm::bondStrengthDistributionNames
 });
 
 
+const Foam::bpmCompat::enumNames<dem::BondParameters::Model>
+Foam::bpm::bondModelNames
+({
+    { dem::BondParameters::Model::parallel, "parallel" },
+    { dem::BondParameters::Model::flatJoint, "flatJoint" },
+});
+
+
 const Foam::bpmCompat::enumNames<dem::Wall::Motion>
 Foam::bpm::wallMotionNames
 ({
@@ -230,6 +238,83 @@ dem::BondParameters Foam::bpm::readBondParameters(const dictionary& dict)
         [](const scalar r) { return r >= 0 && r < 1; },
         "a reduction in [0, 1)"
     );
+
+    p.model = bpmCompat::getEnumOrDefault
+    (
+        bondModelNames, "model", dict, dem::BondParameters::Model::parallel
+    );
+    const dictionary* fjDict = dict.findDict("flatJoint");
+    for
+    (
+        const char* keyword :
+        {
+            "radialElements", "angularElements", "gappedFraction",
+            "installationGap", "residualFriction"
+        }
+    )
+    {
+        if (dict.found(keyword))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry '" << keyword << "' in " << dict.name()
+                << " belongs in the sub-dictionary flatJoint { }, with"
+                << " model flatJoint" << nl << exit(FatalIOError);
+        }
+    }
+    if (p.model == dem::BondParameters::Model::flatJoint)
+    {
+        if (!fjDict)
+        {
+            FatalIOErrorInFunction(dict)
+                << "Missing sub-dictionary 'flatJoint' in " << dict.name()
+                << ": model flatJoint needs flatJoint { radialElements N;"
+                << " angularElements N; } (optional: gappedFraction,"
+                << " installationGap, residualFriction)" << nl
+                << exit(FatalIOError);
+        }
+        const dictionary& fj = *fjDict;
+        const auto count = [&](const char* keyword, scalar least)
+        {
+            return int
+            (
+                getChecked
+                (
+                    fj, keyword,
+                    [&](const scalar n)
+                    {
+                        return n >= least && n <= 64 && n == std::floor(n);
+                    },
+                    least > 1
+                  ? "an integer number of sectors in [3, 64]"
+                  : "an integer number of rings in [1, 64]"
+                )
+            );
+        };
+        p.flatJoint.radialElements = count("radialElements", 1);
+        p.flatJoint.angularElements = count("angularElements", 3);
+        p.flatJoint.gappedFraction = getCheckedOrDefault
+        (
+            fj, "gappedFraction", 0.0,
+            [](const scalar f) { return f >= 0 && f <= 1; },
+            "a fraction of the elements in [0, 1]"
+        );
+        p.flatJoint.installationGap = getCheckedOrDefault
+        (
+            fj, "installationGap", 0.0, nonNegative, "a gap >= 0 [m]"
+        );
+        p.flatJoint.residualFriction = getCheckedOrDefault
+        (
+            fj, "residualFriction", 0.0, nonNegative,
+            "a friction coefficient >= 0 of the unbonded elements"
+        );
+    }
+    else if (fjDict)
+    {
+        FatalIOErrorInFunction(*fjDict)
+            << "Sub-dictionary 'flatJoint' in " << dict.name()
+            << " is given with model parallel: set model flatJoint, or"
+            << " remove it" << nl << exit(FatalIOError);
+    }
 
     // The Weibull shape must exist for the CoV asked for
     if (p.strengthDistribution == dem::BondParameters::Distribution::weibull)

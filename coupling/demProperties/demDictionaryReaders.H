@@ -179,6 +179,10 @@ extern const bpmCompat::enumNames<dem::ContactParameters::Stiffness>
 extern const bpmCompat::enumNames<dem::BondParameters::Distribution>
     bondStrengthDistributionNames;
 
+//- Names of dem::BondParameters::Model: parallel, flatJoint
+extern const bpmCompat::enumNames<dem::BondParameters::Model>
+    bondModelNames;
+
 //- Names of dem::Wall::Motion: fixed, velocity, servo
 extern const bpmCompat::enumNames<dem::Wall::Motion> wallMotionNames;
 
@@ -192,7 +196,11 @@ dem::ContactParameters readContactParameters(const dictionary& dict);
 //  zeros in modulus mode
 particleStiffnessParameters readParticleStiffness(const dictionary& dict);
 
-//- Parallel-bond parameters from the \c bond dictionary
+//- Bond parameters from the \c bond dictionary: model parallel (the
+//  default) or flatJoint, the latter with its \c flatJoint sub-dictionary
+//  (radialElements, angularElements; gappedFraction, installationGap,
+//  residualFriction optional, 0 by default). Flat-joint entries with
+//  model parallel are an error.
 dem::BondParameters readBondParameters(const dictionary& dict);
 
 //- Integration parameters from the \c integration dictionary

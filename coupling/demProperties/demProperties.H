@@ -37,7 +37,7 @@ Usage
         seed        | random seed, >= 0                    | no  | 1
         sample      | the box packing (readPackingParameters) | yes |
         contact     | linear contact (readContactParameters) | yes |
-        bond        | parallel bond (readBondParameters)   | yes |
+        bond        | parallel bond or flat joint (readBondParameters) | yes |
         integration | time integration                     | no  | defaults
         bondAtStart | bond the packed sample at t = 0      | no  | yes
         walls       | wall settings from the start         | no  | fixed

@@ -2,6 +2,8 @@
 // the element sums, progressive bending failure against a hand calculation,
 // friction and interlock of a broken face.
 #include "dem/models/FlatJoint.hpp"
+#include "dem/procedures/Packing.hpp"
+#include "dem/World.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -320,4 +322,212 @@ TEST_CASE("flat joint: a broken face slides at mu Fn and still resists "
     u = updateFlatJoint(f, e.data(), s.data(), n, k, -theta*t2, 1.0, noBreaks);
     CHECK(norm(u.force) == 0);
     CHECK(norm(u.moment) == 0);
+}
+
+
+namespace
+{
+BondParameters flatJointBonds(int nr, int na, double gapped)
+{
+    BondParameters bp;
+    bp.model = BondParameters::Model::flatJoint;
+    bp.flatJoint.radialElements = nr;
+    bp.flatJoint.angularElements = na;
+    bp.flatJoint.gappedFraction = gapped;
+    bp.flatJoint.installationGap = 2e-6;
+    bp.flatJoint.residualFriction = 0.5;
+    bp.modulus = 4e10;
+    bp.stiffnessRatio = 2.5;
+    bp.radiusMultiplier = 0.8;
+    bp.tensileStrength = 5e6;
+    bp.cohesion = 1e30;
+    return bp;
+}
+}
+
+TEST_CASE("flat joint in a World: a pair pulled apart carries kn pi R^2 "
+          "times the opening, then every element breaks in tension, the "
+          "last flagged", "[physics][flatjoint]")
+{
+    // Two spheres of 1 mm touching along x, both fixed, B pulled at v:
+    // the face (R = 0.8 mm, kn = Eb/(RA + RB)) opens by v t, and
+    // F = -kn pi R^2 v t on B (the areas sum to pi R^2 exactly). Every
+    // element has the same stress kn g, so all 8 break in the step where
+    // kn g >= sigma_c: 7 partial events and the last.
+    const double R = 1e-3, v = 1e-3, dt = 1e-8;
+    IntegrationParameters ip;
+    ip.damping = 0.0;
+    ip.timeStep = dt;
+    const BondParameters bp = flatJointBonds(2, 4, 0.0);
+    World world(ContactParameters{}, bp, ip);
+    world.addParticle({0, 0, 0}, R, 2600, {0, 0, 0}, Fixity::fixAll);
+    world.addParticle({2*R, 0, 0}, R, 2600, {v, 0, 0}, Fixity::fixAll);
+    REQUIRE(world.bondContacts() == 1);
+    REQUIRE(world.faces().size() == 1);
+    REQUIRE(world.faceElements().size() == 8);
+    const double kn = bp.modulus/(2*R);
+    const double Rf = 0.8*R;
+    const double kA = kn*pi*Rf*Rf;
+    const double gBreak = bp.tensileStrength/kn;      // 0.25 um
+
+    const int n = 10;
+    world.run(n);
+    const std::int32_t b = world.indexOf(1);
+    const double g = n*v*dt;
+    CHECK(g < gBreak);
+    CHECK(world.particles().f[b].x == Approx(-kA*g).epsilon(1e-9));
+    CHECK(std::abs(world.particles().f[b].y) < 1e-9*kA*g);
+    CHECK(world.bonds()[0].fn == Approx(-kA*g).epsilon(1e-9));
+    CHECK(world.nBonds() == 1);
+
+    // On to the break: the step where the opening reaches sigma_c/kn
+    const auto nBreak = std::uint64_t(std::ceil(gBreak/(v*dt) - 1e-9));
+    world.run(nBreak - n + 5);
+    REQUIRE(world.breaks().size() == 8);
+    int nLast = 0;
+    for (const BreakEvent& e : world.breaks())
+    {
+        CHECK(e.mode == BreakMode::tension);
+        CHECK(e.time == Approx(double(nBreak)*dt).epsilon(1e-6));
+        nLast += e.last;
+    }
+    CHECK(nLast == 1);
+    CHECK(world.breaks().back().last == 1);
+    CHECK(world.nBonds() == 0);
+    std::printf("flat joint pair: %zu element breaks at step %llu (hand "
+        "calculation %llu), F = %.6g N (kn pi R^2 g = %.6g N)\n",
+        world.breaks().size(),
+        (unsigned long long)std::llround(world.breaks().back().time/dt),
+        (unsigned long long)nBreak, world.particles().f[b].x, -kA*g);
+    // Open and unbonded: nothing is carried
+    CHECK(world.particles().f[world.indexOf(1)].x == 0.0);
+}
+
+TEST_CASE("flat joint in a World: gapped elements carry nothing until their "
+          "installation gap closes", "[physics][flatjoint]")
+{
+    // All but the bonded elements are gapped by 2 um: pushed together by
+    // c < 2 um the face's force is that of the bonded elements alone;
+    // beyond 2 um the gapped ones join in compression
+    const double R = 1e-3, v = -1.0, dt = 1e-8;      // 10 nm per step
+    IntegrationParameters ip;
+    ip.damping = 0.0;
+    ip.timeStep = dt;
+    const BondParameters bp = flatJointBonds(1, 8, 0.5);
+    World world(ContactParameters{}, bp, ip, 7);
+    world.addParticle({0, 0, 0}, R, 2600, {0, 0, 0}, Fixity::fixAll);
+    world.addParticle({2*R, 0, 0}, R, 2600, {v, 0, 0}, Fixity::fixAll);
+    REQUIRE(world.bondContacts() == 1);
+    double aBonded = 0, aAll = 0;
+    int nGapped = 0;
+    const auto& geo = world.bondStore().faceGeometry();
+    const double Rf = 0.8*R;
+    for (std::size_t q = 0; q < geo.size(); ++q)
+    {
+        const double A = geo[q].area*Rf*Rf;
+        aAll += A;
+        if (world.faceElements()[q].bonded)
+        {
+            aBonded += A;
+        }
+        else
+        {
+            ++nGapped;
+            CHECK(world.faceElements()[q].gap == 2e-6);
+        }
+    }
+    REQUIRE(nGapped > 0);
+    REQUIRE(nGapped < 8);
+    const double kn = bp.modulus/(2*R);
+    world.run(100);                      // closed by 1 um
+    CHECK(world.particles().f[world.indexOf(1)].x
+       == Approx(kn*aBonded*1e-6).epsilon(1e-9));
+    world.run(200);                      // by 3 um: the gapped by 1 um
+    const double expected = kn*aBonded*3e-6 + kn*(aAll - aBonded)*1e-6;
+    CHECK(world.particles().f[world.indexOf(1)].x
+       == Approx(expected).epsilon(1e-6));
+}
+
+TEST_CASE("flat joint in a World: re-sorting (A-B swaps mirror the faces) "
+          "gives the run without re-sorting to round-off",
+          "[physics][flatjoint]")
+{
+    // A bonded box with gapped elements (faces not symmetric) under a
+    // moving platen, elastic: re-sorting every rebuild swaps A and B of
+    // many bonds; a face mirrored wrongly would put its gapped elements
+    // on the other side and change the forces at first order. Measured
+    // after 600 steps (4 rebuilds): 9e-13 relative between the two runs
+    // (parallel bonds, the same box: 4e-13, the summation order; it grows
+    // to 1e-4 by 1500 steps for both, the packing's chaos), 5e-3 with the
+    // mirroring left out. Tolerance 1e-9: between the two.
+    PackingParameters pp;
+    pp.nParticles = 400;
+    pp.rMin = 0.5e-3;
+    pp.rMax = 1.0e-3;
+    pp.modulus = 1e8;
+    pp.seed = 5;
+    pp.relaxSteps = 200;
+    const Packing pk = packBox(pp);
+    std::uint64_t rebuilds = 0;
+    const auto run = [&](int sortInterval, std::size_t& swaps)
+    {
+        ContactParameters cp;
+        cp.modulus = 1e8;
+        cp.stiffnessRatio = 2.5;
+        cp.friction = 0.5;
+        BondParameters bp = flatJointBonds(2, 4, 0.3);
+        bp.modulus = 1e8;
+        bp.tensileStrength = 1e12;
+        bp.gapTolerance = 0.05e-3;
+        IntegrationParameters ip;
+        ip.sortInterval = sortInterval;
+        World world(cp, bp, ip, 5);
+        addPacking(world, pk, 2600, 0.1);
+        world.bondContacts();
+        world.wall(BoxWall::zMax).motion = Wall::Motion::velocity;
+        world.wall(BoxWall::zMax).velocity = {0, 0, -0.5};
+        world.run(600);
+        rebuilds = world.statistics().rebuilds;
+        // pairs whose A and B changed order
+        swaps = 0;
+        for (const models::Bond& b : world.bonds())
+        {
+            swaps += world.particles().id[b.i] > world.particles().id[b.j];
+        }
+        REQUIRE(world.breaks().empty());
+        return world.walls()[wallIndex(BoxWall::zMax)].stress;
+    };
+    std::size_t swapsSorted = 0, swapsNot = 0;
+    const double sorted = run(1, swapsSorted);
+    const double unsorted = run(0, swapsNot);
+    std::printf("flat joint re-sort: platen stress %.12g against %.12g Pa, "
+        "%llu rebuilds, %zu of the bonds with A after B by id\n", sorted,
+        unsorted, (unsigned long long)rebuilds, swapsSorted);
+    REQUIRE(swapsSorted > 100);
+    CHECK(sorted > 0);
+    CHECK(sorted == Approx(unsorted).epsilon(1e-9));
+}
+
+TEST_CASE("flat joint: impossible parameters are refused", "[unit][flatjoint][errors]")
+{
+    const auto make = [](BondParameters bp)
+    {
+        World w(ContactParameters{}, bp, IntegrationParameters{});
+    };
+    BondParameters bp = flatJointBonds(2, 4, 0.0);
+    bp.flatJoint.radialElements = 0;
+    CHECK_THROWS_WITH(make(bp), Catch::Contains("1 ring and 3 sectors"));
+    bp = flatJointBonds(1, 2, 0.0);
+    CHECK_THROWS_WITH(make(bp), Catch::Contains("1 ring and 3 sectors"));
+    bp = flatJointBonds(2, 4, 1.5);
+    CHECK_THROWS_WITH(make(bp), Catch::Contains("gappedFraction"));
+    bp = flatJointBonds(2, 4, 0.0);
+    bp.flatJoint.installationGap = -1e-6;
+    CHECK_THROWS_WITH(make(bp), Catch::Contains("installationGap"));
+    bp = flatJointBonds(2, 4, 0.0);
+    bp.flatJoint.residualFriction = -0.1;
+    CHECK_THROWS_WITH(make(bp), Catch::Contains("residualFriction"));
+    // Parallel bonds ignore the flat-joint entries
+    bp.model = BondParameters::Model::parallel;
+    CHECK_NOTHROW(make(bp));
 }

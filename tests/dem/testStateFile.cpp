@@ -87,6 +87,15 @@ std::vector<double> snapshot(const World& w)
         s.push_back(b.fn); s.push_back(b.mn); s.push_back(b.fs.x);
         s.push_back(b.ms.y);
     }
+    for (const models::ElementState& e : w.faceElements())
+    {
+        s.push_back(e.gap); s.push_back(e.fn); s.push_back(e.fs.y);
+        s.push_back(double(e.bonded));
+    }
+    for (const models::FlatJointFace& f : w.faces())
+    {
+        s.push_back(f.t1.x); s.push_back(f.t1.z);
+    }
     for (const Pair& c : w.pairs())
     {
         s.push_back(c.fs.x); s.push_back(c.fs.z);
@@ -133,6 +142,56 @@ TEST_CASE("state file: N steps, write, read, M steps equals N + M",
     REQUIRE(c.breaks().size() == a.breaks().size());
     CHECK(c.breaks().front().pressure == 1.5e6);
     CHECK(c.breaks().back().idB == a.breaks().back().idB);
+    std::remove(file.c_str());
+}
+
+TEST_CASE("state file: flat joints restart bit for bit, with their faces, "
+          "element states and partial breaks", "[unit][state][flatjoint]")
+{
+    // 2 x 4 faces, a quarter of the elements gapped, residual friction
+    // 0.4: read into default (parallel-bond) parameters, the run must
+    // carry on exactly, through partial and last element breaks and
+    // re-sorts (A-B swaps mirror the faces)
+    const auto adjust = [](BondParameters& bp)
+    {
+        bp.model = BondParameters::Model::flatJoint;
+        bp.flatJoint.radialElements = 2;
+        bp.flatJoint.angularElements = 4;
+        bp.flatJoint.gappedFraction = 0.25;
+        bp.flatJoint.installationGap = 1e-6;
+        bp.flatJoint.residualFriction = 0.4;
+    };
+    const std::uint64_t N = 1500, M = 1500;
+    World a = loadedBox(adjust);
+    a.run(N + M);
+    World b = loadedBox(adjust);
+    b.run(N);
+    const std::string file = tmpName("flatjoint");
+    io::writeState(b, file);
+    World c(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+    io::readState(c, file);
+    CHECK(c.bondParameters().model == BondParameters::Model::flatJoint);
+    CHECK(c.bondParameters().flatJoint.angularElements == 4);
+    CHECK(c.bondParameters().flatJoint.gappedFraction == 0.25);
+    CHECK(c.bondParameters().flatJoint.residualFriction == 0.4);
+    REQUIRE(c.faces().size() == c.bonds().size());
+    REQUIRE(c.faceElements().size() == 8*c.bonds().size());
+    c.run(M);
+    std::size_t partial = 0, last = 0;
+    for (const BreakEvent& e : a.breaks())
+    {
+        (e.last ? last : partial) += 1;
+    }
+    std::printf("flat-joint restart: %zu partial and %zu last element breaks\n",
+        partial, last);
+    REQUIRE(partial > 0);
+    REQUIRE(last > 0);
+    const auto sa = snapshot(a), sc = snapshot(c);
+    REQUIRE(sa.size() == sc.size());
+    CHECK(std::memcmp(sa.data(), sc.data(), sa.size()*sizeof(double)) == 0);
+    REQUIRE(c.breaks().size() == a.breaks().size());
+    CHECK(c.breaks().back().element == a.breaks().back().element);
+    CHECK(c.breaks().back().last == a.breaks().back().last);
     std::remove(file.c_str());
 }
 

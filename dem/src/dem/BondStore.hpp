@@ -8,9 +8,17 @@
 // Morton re-sort) keeps i < j by swapping A and B, which reverses the
 // normal: the stored shear force and bending moment, which act on B,
 // change sign.
+//
+// Flat joints (setFlatJoint): every row also has a face (models::
+// FlatJointFace) and nElements() element states, in arrays parallel to the
+// rows that every operation moving rows carries along. A row is intact
+// while any of its elements is bonded. Swapping A and B mirrors the face:
+// in each ring, sector j becomes sector Na-1-j (t2 = n x t1 changes sign
+// with n), and the elements' shear forces change sign.
 #pragma once
 
 #include "dem/Interactions.hpp"
+#include "dem/models/FlatJoint.hpp"
 #include "dem/models/ParallelBond.hpp"
 
 #include <cstddef>
@@ -34,12 +42,50 @@ public:
     //- Is (i, j), i < j, bonded by an intact row?
     bool bonded(std::int32_t i, std::int32_t j) const;
 
-    //- Insert one new intact row at its place (b.i < b.j)
-    void insert(const models::Bond& b);
+    //- Insert one new intact row at its place (b.i < b.j); with flat
+    //  joints, its face and nElements() element states
+    void insert
+    (
+        const models::Bond& b,
+        const models::FlatJointFace* face = nullptr,
+        const models::ElementState* elements = nullptr
+    );
 
     //- Add new intact rows (each i < j) and sort them in; rows of equal
-    //  (i, j) keep their order (the broken before the new)
-    void insert(const std::vector<models::Bond>& made);
+    //  (i, j) keep their order (the broken before the new). With flat
+    //  joints, one face per row and nElements() element states per row.
+    void insert
+    (
+        const std::vector<models::Bond>& made,
+        const std::vector<models::FlatJointFace>& faces = {},
+        const std::vector<models::ElementState>& elements = {}
+    );
+
+    // ---- flat joints ------------------------------------------------------
+
+    //- Make every row a flat joint of nRadial x nAngular elements (on an
+    //  empty store; throws std::invalid_argument for a face
+    //  faceElements refuses or a store that has rows)
+    void setFlatJoint(int nRadial, int nAngular);
+
+    bool flatJoint() const { return nElements_ > 0; }
+    int nRadial() const { return nRadial_; }
+    int nAngular() const { return nAngular_; }
+    //- Elements per face (0: parallel bonds)
+    int nElements() const { return nElements_; }
+    //- The face's elements at unit radius (faceElements)
+    const std::vector<models::FaceElement>& faceGeometry() const
+    {
+        return geometry_;
+    }
+    //- One face per row; nElements() element states per row, row by row
+    const std::vector<models::FlatJointFace>& faces() const { return faces_; }
+    std::vector<models::FlatJointFace>& faces() { return faces_; }
+    const std::vector<models::ElementState>& elements() const
+    {
+        return elements_;
+    }
+    std::vector<models::ElementState>& elements() { return elements_; }
 
     //- Mark row b broken (it must be intact)
     void markBroken(std::size_t b)
@@ -59,18 +105,38 @@ public:
     //  the rows of removed particles and the broken rows are dropped
     void removeParticles(const std::vector<std::int32_t>& newIndex);
 
-    //- Replace everything (a restored state)
-    void assign(std::vector<models::Bond>&& rows, std::size_t nIntact)
+    //- Replace everything (a restored state; faces and elements as the
+    //  rows, empty with parallel bonds)
+    void assign
+    (
+        std::vector<models::Bond>&& rows,
+        std::size_t nIntact,
+        std::vector<models::FlatJointFace>&& faces = {},
+        std::vector<models::ElementState>&& elements = {}
+    );
+
+    std::size_t bytes() const
     {
-        rows_ = std::move(rows);
-        nIntact_ = nIntact;
+        return rows_.capacity()*sizeof(models::Bond)
+          + faces_.capacity()*sizeof(models::FlatJointFace)
+          + elements_.capacity()*sizeof(models::ElementState);
     }
 
-    std::size_t bytes() const { return rows_.capacity()*sizeof(models::Bond); }
-
 private:
+    //- Keep the rows for which keep(row) is true, in order (with faces)
+    template<class Keep>
+    void keepRows(Keep&& keep);
+
+    //- Put the rows (with faces) in the order order[0], order[1], ...
+    void permute(const std::vector<std::size_t>& order);
+
     std::vector<models::Bond> rows_;
     std::size_t nIntact_ = 0;
+
+    int nRadial_ = 0, nAngular_ = 0, nElements_ = 0;
+    std::vector<models::FaceElement> geometry_;
+    std::vector<models::FlatJointFace> faces_;
+    std::vector<models::ElementState> elements_;
 };
 
 } // namespace dem

@@ -27,6 +27,11 @@ struct BreakEvent
     models::BreakMode mode;
     std::int64_t idA, idB;    //!< persistent particle ids
     double pressure;          //!< injection pressure at the time [Pa]
+    //- Flat joints: the element that broke (-1: the whole bond, as a
+    //  parallel bond or breakBond); last: 1 when the bond has no bonded
+    //  element left (a bond break), 0 for a partial break of a face
+    std::int32_t element = -1;
+    std::int32_t last = 1;
 };
 
 //- A contact candidate: shear history and the pair's bond (or -1). The

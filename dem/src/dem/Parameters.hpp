@@ -86,6 +86,24 @@ struct BondParameters
 
     //- Pairs whose surface gap is at most this are bonded at genesis [m]
     double gapTolerance = 0.0;
+
+    //- The bond law: PFC's parallel bond (with the linear contact beside
+    //  it), or the flat joint (Potyondy 2012, models/FlatJoint.hpp), whose
+    //  face replaces both. Stiffness per area (modulus, stiffnessRatio),
+    //  face radius (radiusMultiplier) and the strengths (sigma_c, c, phi,
+    //  their distribution and groups) are the same entries for both.
+    enum class Model { parallel, flatJoint };
+    Model model = Model::parallel;
+
+    struct FlatJoint
+    {
+        int radialElements = 1;        //!< Nr >= 1 rings
+        int angularElements = 3;       //!< Na >= 3 sectors per ring
+        double gappedFraction = 0.0;   //!< elements installed unbonded, [0, 1]
+        double installationGap = 0.0;  //!< their opening at installation [m]
+        double residualFriction = 0.0; //!< mu of unbonded elements [-]
+    };
+    FlatJoint flatJoint;
 };
 
 //- Time integration (central difference / leapfrog, as PFC)

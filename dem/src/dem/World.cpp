@@ -84,6 +84,30 @@ World::World
             "strengthGroups >= 1, groupReduction in [0, 1)"
         );
     }
+    if (bond_.model == BondParameters::Model::flatJoint)
+    {
+        const BondParameters::FlatJoint& fj = bond_.flatJoint;
+        if
+        (
+            !(fj.gappedFraction >= 0 && fj.gappedFraction <= 1)
+         || !(fj.installationGap >= 0) || !(fj.residualFriction >= 0)
+        )
+        {
+            throw std::invalid_argument
+            (
+                "dem::World: flat joint gappedFraction must be in [0, 1],"
+                " installationGap and residualFriction >= 0"
+            );
+        }
+        try
+        {
+            bonds_.setFlatJoint(fj.radialElements, fj.angularElements);
+        }
+        catch (const std::invalid_argument& e)
+        {
+            throw std::invalid_argument(std::string("dem::World: ") + e.what());
+        }
+    }
     // Fails here, not at bonding, on a CoV the Weibull shape cannot give
     models::StrengthSampler
     (
@@ -259,6 +283,9 @@ std::size_t World::bondContacts()
     search_.build(p_.x, p_.radius, tol + 1e-9*rMin, keys);
 
     std::vector<models::Bond> made;
+    std::vector<models::FlatJointFace> faces;
+    std::vector<models::ElementState> elements;
+    const std::size_t ne = std::size_t(bonds_.nElements());
     const double tanPhi = std::tan(bond_.frictionAngle);
     const double rMax = *std::max_element(p_.radius.begin(), p_.radius.end());
     const models::StrengthSampler tensile
@@ -303,9 +330,24 @@ std::size_t World::bondContacts()
         );
         drawStrengths(b, tensile, cohesion, rMin, rMax);
         b.tanPhi = tanPhi;
+        if (ne)
+        {
+            faces.emplace_back();
+            elements.resize(elements.size() + ne);
+            if
+            (
+                installFace(b, faces.back(), elements.data() + elements.size() - ne)
+             == 0
+            )
+            {
+                faces.pop_back();
+                elements.resize(elements.size() - ne);
+                continue;
+            }
+        }
         made.push_back(b);
     }
-    bonds_.insert(made);
+    bonds_.insert(made, faces, elements);
     valid_ = false;
     return made.size();
 }
@@ -357,9 +399,61 @@ bool World::addBond(std::int32_t i, std::int32_t j)
         rMin, rMax
     );
     b.tanPhi = std::tan(bond_.frictionAngle);
-    bonds_.insert(b);
+    if (bonds_.flatJoint())
+    {
+        models::FlatJointFace face;
+        std::vector<models::ElementState> e(std::size_t(bonds_.nElements()));
+        if (installFace(b, face, e.data()) == 0)
+        {
+            return false;
+        }
+        bonds_.insert(b, &face, e.data());
+    }
+    else
+    {
+        bonds_.insert(b);
+    }
     valid_ = false;
     return true;
+}
+
+
+int World::installFace
+(
+    const models::Bond& b,
+    models::FlatJointFace& face,
+    models::ElementState* elements
+)
+{
+    const BondParameters::FlatJoint& fj = bond_.flatJoint;
+    const double RA = p_.radius[b.i], RB = p_.radius[b.j];
+    const Vec3 d = p_.x[b.j] - p_.x[b.i];
+    const double dist = norm(d);
+    face.t1 = models::faceAxis((1.0/dist)*d);
+    face.radius = bond_.radiusMultiplier*std::min(RA, RB);
+    face.kn = bond_.modulus/(RA + RB);
+    face.ks = face.kn/bond_.stiffnessRatio;
+    face.sigmaC = b.sigmaC;
+    face.cohesion = b.cohesion;
+    face.tanPhi = b.tanPhi;
+    face.friction = fj.residualFriction;
+    // A bonded element is installed closed (an overlap stays as
+    // compression, a gap within the bonding tolerance is closed stress
+    // free); a gapped one open by the installation gap
+    const double gap = dist - RA - RB;
+    int nBonded = 0;
+    for (int q = 0; q < bonds_.nElements(); ++q)
+    {
+        models::ElementState& e = elements[q];
+        e = models::ElementState{};
+        const bool gapped =
+            fj.gappedFraction > 0 && random_.uniform() < fj.gappedFraction;
+        e.bonded = gapped ? 0 : 1;
+        e.gap = gapped ? std::max(gap, 0.0) + fj.installationGap : std::min(gap, 0.0);
+        e.fn = e.gap < 0 ? -face.kn*face.radius*face.radius*bonds_.faceGeometry()[q].area*e.gap : 0.0;
+        nBonded += e.bonded;
+    }
+    return nBonded;
 }
 
 
@@ -409,6 +503,12 @@ void World::breakBond(std::size_t b, models::BreakMode mode)
             eventPressure_
         }
     );
+    // A flat joint breaks whole: every element unbonded
+    const std::size_t ne = std::size_t(bonds_.nElements());
+    for (std::size_t k = b*ne; k < (b + 1)*ne; ++k)
+    {
+        bonds_.elements()[k].bonded = 0;
+    }
     deleteBond(b);
 }
 
@@ -909,6 +1009,8 @@ WorldState World::state() const
     s.pairs = pairs_.rows();
     s.rolling = pairs_.rolling();
     s.bonds = bonds_.rows();
+    s.faces = bonds_.faces();
+    s.elements = bonds_.elements();
     s.walls = walls_;
     s.rebuildWallPoints = wallPoint0_;
     s.wallPairs = wallPairs_;
@@ -975,6 +1077,27 @@ void World::restore(WorldState&& s)
         inRange(c.p, np, "wall-pair particle");
         inRange(c.wall, s.walls.size(), "wall-pair wall");
     }
+    {
+        const bool flat = s.bond.model == BondParameters::Model::flatJoint;
+        const std::size_t ne = flat
+          ? std::size_t(std::max(0, s.bond.flatJoint.radialElements))
+           *std::size_t(std::max(0, s.bond.flatJoint.angularElements))
+          : 0;
+        if
+        (
+            s.faces.size() != (flat ? s.bonds.size() : 0)
+         || s.elements.size() != s.faces.size()*ne
+        )
+        {
+            fail
+            (
+                std::to_string(s.faces.size()) + " flat-joint faces and "
+              + std::to_string(s.elements.size()) + " elements for "
+              + std::to_string(s.bonds.size()) + " bonds of "
+              + std::to_string(ne) + " elements"
+            );
+        }
+    }
 
     // A fresh world checks the parameters; nothing here changes on a throw
     World n(s.contact, s.bond, s.integration);
@@ -982,7 +1105,11 @@ void World::restore(WorldState&& s)
     n.p_ = std::move(s.particles);
     n.x0_ = std::move(s.rebuildPositions);
     n.pairs_.assign(std::move(s.pairs), std::move(s.rolling));
-    n.bonds_.assign(std::move(s.bonds), s.counters.nBonds);
+    n.bonds_.assign
+    (
+        std::move(s.bonds), s.counters.nBonds, std::move(s.faces),
+        std::move(s.elements)
+    );
     n.walls_ = std::move(s.walls);
     n.wallPoint0_ = std::move(s.rebuildWallPoints);
     n.wallPairs_ = std::move(s.wallPairs);

@@ -77,6 +77,8 @@ struct WorldState
     std::vector<Pair> pairs;              //!< sorted by (i, j)
     std::vector<Vec3> rolling;            //!< per pair, or empty
     std::vector<models::Bond> bonds;      //!< sorted by (i, j)
+    std::vector<models::FlatJointFace> faces;     //!< flat joints: per bond
+    std::vector<models::ElementState> elements;   //!< per bond, per element
     std::vector<Wall> walls;
     std::vector<Vec3> rebuildWallPoints;  //!< wall points at the last rebuild
     std::vector<WallPair> wallPairs;
@@ -152,6 +154,8 @@ public:
     std::size_t bondContacts();
 
     //- Bond a particular pair (indices); returns false if already bonded
+    //  or, with flat joints, when every element of its face drew gapped
+    //  (the pair stays an unbonded contact, as in bondContacts)
     bool addBond(std::int32_t i, std::int32_t j);
 
     //- Remove a bond without recording a break (microcracks, SPEC 4)
@@ -207,6 +211,18 @@ public:
     //  next rebuild
     const std::vector<models::Bond>& bonds() const { return bonds_.rows(); }
     const std::vector<Pair>& pairs() const { return pairs_.rows(); }
+    //- Flat joints: each bond row's face, and its elements row by row
+    //  (BondStore::nElements() per row); empty with parallel bonds
+    const std::vector<models::FlatJointFace>& faces() const
+    {
+        return bonds_.faces();
+    }
+    const std::vector<models::ElementState>& faceElements() const
+    {
+        return bonds_.elements();
+    }
+    //- The bond store (rows, faces, the face's geometry)
+    const BondStore& bondStore() const { return bonds_; }
     //- Rolling-resistance moment on j of each pair [N m], row for row with
     //  pairs(); empty while contact rollingFriction is 0
     const std::vector<Vec3>& rollingMoments() const { return pairs_.rolling(); }
@@ -255,6 +271,15 @@ private:
         const models::StrengthSampler& cohesion,
         double rMin,
         double rMax
+    );
+    //- A new flat-joint bond's face and elements (bonded or, drawn with
+    //  the gapped fraction, gapped); returns the bonded elements (none:
+    //  the pair stays an unbonded contact)
+    int installFace
+    (
+        const models::Bond& b,
+        models::FlatJointFace& face,
+        models::ElementState* elements
     );
     void rebuild();
     void reorder();

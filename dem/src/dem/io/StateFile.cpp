@@ -337,6 +337,12 @@ void writeState(const World& w, const std::string& path)
                 p.attr("bondMomentFactor", b.momentFactor);
                 p.attr("bondStrengthGroups", std::int32_t(b.strengthGroups));
                 p.attr("bondGroupReduction", b.groupReduction);
+                p.attr("bondModel", std::int32_t(b.model));
+                p.attr("flatJointRadialElements", std::int32_t(b.flatJoint.radialElements));
+                p.attr("flatJointAngularElements", std::int32_t(b.flatJoint.angularElements));
+                p.attr("flatJointGappedFraction", b.flatJoint.gappedFraction);
+                p.attr("flatJointInstallationGap", b.flatJoint.installationGap);
+                p.attr("flatJointResidualFriction", b.flatJoint.residualFriction);
                 const IntegrationParameters& i = w.integration();
                 p.attr("damping", i.damping);
                 p.attr("safety", i.safety);
@@ -396,6 +402,30 @@ void writeState(const World& w, const std::string& path)
                 p.field("tanPhi", s, [](const B& e) { return e.tanPhi; });
             }
             {
+                Handle g = makeGroup(ctx, file, "faces");
+                const Writer p{ctx, g, "/faces"};
+                using F = models::FlatJointFace;
+                const auto& s = w.faces();
+                p.field("t1", s, [](const F& e) { return e.t1; });
+                p.field("radius", s, [](const F& e) { return e.radius; });
+                p.field("kn", s, [](const F& e) { return e.kn; });
+                p.field("ks", s, [](const F& e) { return e.ks; });
+                p.field("sigmaC", s, [](const F& e) { return e.sigmaC; });
+                p.field("cohesion", s, [](const F& e) { return e.cohesion; });
+                p.field("tanPhi", s, [](const F& e) { return e.tanPhi; });
+                p.field("friction", s, [](const F& e) { return e.friction; });
+            }
+            {
+                Handle g = makeGroup(ctx, file, "faceElements");
+                const Writer p{ctx, g, "/faceElements"};
+                using E = models::ElementState;
+                const auto& s = w.faceElements();
+                p.field("fs", s, [](const E& e) { return e.fs; });
+                p.field("gap", s, [](const E& e) { return e.gap; });
+                p.field("fn", s, [](const E& e) { return e.fn; });
+                p.field("bonded", s, [](const E& e) { return e.bonded; });
+            }
+            {
                 Handle g = makeGroup(ctx, file, "wallPairs");
                 const Writer p{ctx, g, "/wallPairs"};
                 const auto& s = w.wallPairs();
@@ -444,6 +474,8 @@ void writeState(const World& w, const std::string& path)
                 p.field("idA", s, [](const BreakEvent& e) { return e.idA; });
                 p.field("idB", s, [](const BreakEvent& e) { return e.idB; });
                 p.field("pressure", s, [](const BreakEvent& e) { return e.pressure; });
+                p.field("element", s, [](const BreakEvent& e) { return e.element; });
+                p.field("last", s, [](const BreakEvent& e) { return e.last; });
             }
             if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0)
             {
@@ -489,10 +521,11 @@ void readState(World& w, const std::string& path)
         ctx.fail("@format", "not a bpmFoam DEM state");
     }
     const int version = root.attr<std::int32_t>("version");
-    if (version != stateFileVersion)
+    if (version < oldestStateFileVersion || version > stateFileVersion)
     {
         ctx.fail("@version", "layout version " + std::to_string(version)
-          + ", this build reads " + std::to_string(stateFileVersion));
+          + ", this build reads " + std::to_string(oldestStateFileVersion)
+          + " to " + std::to_string(stateFileVersion));
     }
 
     // Read everything into a state first: a failure leaves w unchanged
@@ -523,6 +556,20 @@ void readState(World& w, const std::string& path)
         n.bond.momentFactor = p.d("bondMomentFactor");
         n.bond.strengthGroups = p.attr<std::int32_t>("bondStrengthGroups");
         n.bond.groupReduction = p.d("bondGroupReduction");
+        if (version >= 4)
+        {
+            const int model = p.attr<std::int32_t>("bondModel");
+            if (model < 0 || model > 1)
+            {
+                ctx.fail("/parameters@bondModel", "unknown bond model " + std::to_string(model));
+            }
+            n.bond.model = BondParameters::Model(model);
+            n.bond.flatJoint.radialElements = p.attr<std::int32_t>("flatJointRadialElements");
+            n.bond.flatJoint.angularElements = p.attr<std::int32_t>("flatJointAngularElements");
+            n.bond.flatJoint.gappedFraction = p.d("flatJointGappedFraction");
+            n.bond.flatJoint.installationGap = p.d("flatJointInstallationGap");
+            n.bond.flatJoint.residualFriction = p.d("flatJointResidualFriction");
+        }
         n.integration.damping = p.d("damping");
         n.integration.safety = p.d("safety");
         n.integration.timeStep = p.d("fixedTimeStep");
@@ -610,6 +657,44 @@ void readState(World& w, const std::string& path)
             b.knA = knA[k]; b.ksA = ksA[k]; b.knI = knI[k]; b.ksJ = ksJ[k];
             b.invArea = invArea[k]; b.rbOverI = rbOverI[k]; b.rbOverJ = rbOverJ[k];
             b.sigmaC = sigmaC[k]; b.cohesion = cohesion[k]; b.tanPhi = tanPhi[k];
+        }
+    }
+    if (version >= 4)
+    {
+        Handle g = openGroup(ctx, file, "faces");
+        const Reader p{ctx, g, "/faces"};
+        const auto t1 = p.vec("t1");
+        const std::size_t nf = t1.size();
+        const auto radius = p.get<double>("radius", nf);
+        const auto kn = p.get<double>("kn", nf);
+        const auto ks = p.get<double>("ks", nf);
+        const auto sigmaC = p.get<double>("sigmaC", nf);
+        const auto cohesion = p.get<double>("cohesion", nf);
+        const auto tanPhi = p.get<double>("tanPhi", nf);
+        const auto friction = p.get<double>("friction", nf);
+        n.faces.resize(nf);
+        for (std::size_t k = 0; k < nf; ++k)
+        {
+            n.faces[k] = models::FlatJointFace
+            {
+                t1[k], radius[k], kn[k], ks[k], sigmaC[k], cohesion[k],
+                tanPhi[k], friction[k]
+            };
+        }
+        Handle ge = openGroup(ctx, file, "faceElements");
+        const Reader q{ctx, ge, "/faceElements"};
+        const auto fs = q.vec("fs");
+        const std::size_t ne = fs.size();
+        const auto gap = q.get<double>("gap", ne);
+        const auto fn = q.get<double>("fn", ne);
+        const auto bonded = q.get<std::int32_t>("bonded", ne);
+        n.elements.resize(ne);
+        for (std::size_t k = 0; k < ne; ++k)
+        {
+            n.elements[k] = models::ElementState
+            {
+                fs[k], gap[k], fn[k], bonded[k] != 0 ? 1 : 0, 0
+            };
         }
     }
     {
@@ -722,13 +807,17 @@ void readState(World& w, const std::string& path)
         const auto idA = p.get<std::int64_t>("idA", ne);
         const auto idB = p.get<std::int64_t>("idB", ne);
         const auto pressure = p.get<double>("pressure", ne);
+        const auto element = version >= 4
+          ? p.get<std::int32_t>("element", ne) : std::vector<std::int32_t>(ne, -1);
+        const auto last = version >= 4
+          ? p.get<std::int32_t>("last", ne) : std::vector<std::int32_t>(ne, 1);
         n.breaks.resize(ne);
         for (std::size_t k = 0; k < ne; ++k)
         {
             n.breaks[k] = BreakEvent
             {
                 t[k], centre[k], normal[k], models::BreakMode(mode[k]),
-                idA[k], idB[k], pressure[k]
+                idA[k], idB[k], pressure[k], element[k], last[k]
             };
         }
     }

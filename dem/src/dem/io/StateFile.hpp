@@ -34,8 +34,12 @@ public:
 
 //- Current layout version written to the root attribute "version"
 //  (2: bond strength distribution, moment factor, strength groups;
-//   3: rolling resistance, contactRollingFriction and /pairs/mr)
-constexpr int stateFileVersion = 3;
+//   3: rolling resistance, contactRollingFriction and /pairs/mr;
+//   4: flat joints, /faces, /faceElements, the bond model's attributes
+//      and /breaks/element, /breaks/last). Version 3 files are read too
+//      (parallel bonds, every break a whole bond's).
+constexpr int stateFileVersion = 4;
+constexpr int oldestStateFileVersion = 3;
 
 void writeState(const World& world, const std::string& path);
 

@@ -47,6 +47,14 @@ std::size_t pairLoop
     const std::size_t nPairs = pairList.size();
 
     models::Bond* const bondRows = bonds.rows().data();
+    // Flat joints: faces, element states and the face's geometry (null
+    // with parallel bonds)
+    const int ne = bonds.nElements();
+    models::FlatJointFace* const faces = ne ? bonds.faces().data() : nullptr;
+    models::ElementState* const elements =
+        ne ? bonds.elements().data() : nullptr;
+    const models::FaceElement* const geometry =
+        ne ? bonds.faceGeometry().data() : nullptr;
     std::size_t broken = 0;
     for (std::size_t q = 0; q < nPairs; ++q)
     {
@@ -75,7 +83,52 @@ std::size_t pairLoop
 
         Vec3 F{0, 0, 0};
         Vec3 M{0, 0, 0};
-        if (k.gap < 0.0)
+        if (faces && c.bond >= 0)
+        {
+            // A flat joint: its face replaces the contact and the bond
+            const std::size_t b = std::size_t(c.bond);
+            const std::size_t nBreaks0 = breaks.size();
+            const models::FaceUpdate u = models::updateFlatJoint
+            (
+                faces[b], geometry, elements + b*std::size_t(ne), ne, k,
+                (w[j] - w[i])*dt, dt,
+                [&](int e, models::BreakMode mode)
+                {
+                    breaks.push_back
+                    (
+                        BreakEvent
+                        {
+                            time, x[i] + k.armA, k.n, mode, p.id[i], p.id[j],
+                            eventPressure, e, 0
+                        }
+                    );
+                }
+            );
+            F = u.force;
+            M = u.moment;
+            models::Bond& row = bondRows[b];
+            row.fn = dot(F, k.n);
+            row.fs = F - row.fn*k.n;
+            row.mn = dot(M, k.n);
+            row.ms = M - row.mn*k.n;
+            c.fs = {0, 0, 0};
+            if (Rolling)
+            {
+                mr[q] = {0, 0, 0};
+            }
+            if (u.nBonded == 0)
+            {
+                // The last bonded element: the bond is broken
+                if (breaks.size() > nBreaks0)
+                {
+                    breaks.back().last = 1;
+                }
+                bonds.markBroken(b);
+                c.bond = -1;
+                ++broken;
+            }
+        }
+        else if (k.gap < 0.0)
         {
             const auto [kn, ks] = stiffness.pair(i, j);
             F = models::linearContactForce(k, kn, ks, mu, dt, c.fs);
@@ -96,7 +149,7 @@ std::size_t pairLoop
             }
         }
 
-        if (c.bond >= 0)
+        if (!faces && c.bond >= 0)
         {
             models::Bond& b = bondRows[c.bond];
             models::BreakMode mode;
