@@ -403,6 +403,60 @@ TEST_CASE("flat joint in a World: a pair pulled apart carries kn pi R^2 "
     CHECK(world.particles().f[world.indexOf(1)].x == 0.0);
 }
 
+TEST_CASE("flat joint in a World: a face sheared off its bond stays, "
+          "unbonded, carrying compression and friction, until it opens",
+          "[physics][flatjoint]")
+{
+    // Pressed together by d = 0.1 um, then sheared along y: the bonded
+    // elements break in shear (c = 0.1 MPa, phi 0) and the face goes on,
+    // unbonded, at Fs = mu Fn, Fn = kn pi R^2 d (mu 0.5); pulled apart
+    // past d it opens everywhere and ends: an ordinary contact again.
+    const double R = 1e-3, dt = 1e-8;
+    IntegrationParameters ip;
+    ip.damping = 0.0;
+    ip.timeStep = dt;
+    BondParameters bp = flatJointBonds(1, 4, 0.0);
+    bp.cohesion = 1e5;
+    World world(ContactParameters{}, bp, ip);
+    world.addParticle({0, 0, 0}, R, 2600, {0, 0, 0}, Fixity::fixAll);
+    world.addParticle({2*R, 0, 0}, R, 2600, {-0.1, 0, 0}, Fixity::fixAll);
+    REQUIRE(world.bondContacts() == 1);
+    const std::int32_t ib = world.indexOf(1);
+    world.run(100);                                 // closed by 0.1 um
+    const double kn = bp.modulus/(2*R), Rf = 0.8*R;
+    const double Fn = kn*pi*Rf*Rf*1e-7;
+    CHECK(world.particles().f[ib].x == Approx(Fn).epsilon(1e-9));
+
+    // Sheared by 0.15 um: the elements break at ks u = c (u 12.5 nm) and
+    // slide from ks u = mu kn d (u 0.125 um) on. The normal has turned by
+    // u/(2R) = 7.5e-5 rad, which puts 7.5e-5 Fn of the normal force on y
+    // and mu 7.5e-5 Fn of the friction on x: tolerances 5e-4 on Fs, 1e-4
+    // on Fn
+    world.setVelocity(ib, {0, 0.1, 0});
+    world.run(150);
+    REQUIRE(world.breaks().size() == 4);
+    CHECK(world.breaks().back().last == 1);
+    CHECK(world.breaks().back().mode == BreakMode::shear);
+    CHECK(world.nBonds() == 0);
+    REQUIRE(world.faces().size() == 1);
+    CHECK(world.faces()[0].unbonded == 1);
+    CHECK(world.particles().f[ib].x == Approx(Fn).epsilon(1e-4));
+    CHECK(world.particles().f[ib].y == Approx(-0.5*Fn).epsilon(5e-4));
+    world.initialise();                             // a rebuild keeps it
+    REQUIRE(world.faces().size() == 1);
+    CHECK(world.pairs()[0].bond == 0);
+
+    world.setVelocity(ib, {0.1, 0, 0});
+    world.run(101);                                 // open by 1 nm
+    CHECK(world.faces()[0].unbonded == 0);
+    CHECK(world.pairs()[0].bond == -1);
+    CHECK(world.particles().f[ib].x == 0.0);
+    world.initialise();                             // the row goes
+    CHECK(world.faces().empty());
+    CHECK(world.bonds().empty());
+    CHECK(world.breaks().size() == 4);
+}
+
 TEST_CASE("flat joint in a World: gapped elements carry nothing until their "
           "installation gap closes", "[physics][flatjoint]")
 {

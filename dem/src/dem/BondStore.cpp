@@ -26,7 +26,17 @@ bool BondStore::bonded(std::int32_t i, std::int32_t j) const
         rows_.begin(), rows_.end(), k,
         [](const models::Bond& b, std::uint64_t v) { return pairKey(b.i, b.j) < v; }
     );
-    return it != rows_.end() && pairKey(it->i, it->j) == k && it->alive;
+    return it != rows_.end() && pairKey(it->i, it->j) == k
+        && kept(std::size_t(it - rows_.begin()));
+}
+
+
+void BondStore::endUnbondedFaces()
+{
+    for (models::FlatJointFace& f : faces_)
+    {
+        f.unbonded = 0;
+    }
 }
 
 
@@ -158,7 +168,7 @@ void BondStore::keepRows(Keep&& keep)
     std::size_t n = 0;
     for (std::size_t r = 0; r < rows_.size(); ++r)
     {
-        if (!keep(rows_[r]))
+        if (!keep(r))
         {
             continue;
         }
@@ -213,7 +223,7 @@ void BondStore::compact()
 {
     if (flatJoint())
     {
-        keepRows([](const models::Bond& b) { return b.alive != 0; });
+        keepRows([&](std::size_t r) { return kept(r); });
         return;
     }
     rows_.erase
@@ -281,9 +291,10 @@ void BondStore::removeParticles(const std::vector<std::int32_t>& newIndex)
     {
         keepRows
         (
-            [&](const models::Bond& b)
+            [&](std::size_t r)
             {
-                return b.alive && newIndex[b.i] >= 0 && newIndex[b.j] >= 0;
+                return kept(r) && newIndex[rows_[r].i] >= 0
+                    && newIndex[rows_[r].j] >= 0;
             }
         );
     }
@@ -302,12 +313,13 @@ void BondStore::removeParticles(const std::vector<std::int32_t>& newIndex)
             rows_.end()
         );
     }
+    nIntact_ = 0;
     for (models::Bond& b : rows_)
     {
         b.i = newIndex[b.i];
         b.j = newIndex[b.j];
+        nIntact_ += b.alive ? 1 : 0;
     }
-    nIntact_ = rows_.size();
 }
 
 } // namespace dem

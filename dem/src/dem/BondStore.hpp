@@ -14,7 +14,10 @@
 // rows that every operation moving rows carries along. A row is intact
 // while any of its elements is bonded. Swapping A and B mirrors the face:
 // in each ring, sector j becomes sector Na-1-j (t2 = n x t1 changes sign
-// with n), and the elements' shear forces change sign.
+// with n), and the elements' shear forces change sign. A flat joint whose
+// last element has broken is no longer intact (alive 0) but its row stays,
+// an unbonded face (FlatJointFace::unbonded), until every element has
+// opened.
 #pragma once
 
 #include "dem/Interactions.hpp"
@@ -39,8 +42,19 @@ public:
     std::size_t size() const { return rows_.size(); }
     std::size_t nIntact() const { return nIntact_; }
 
-    //- Is (i, j), i < j, bonded by an intact row?
+    //- Is (i, j), i < j, bonded by an intact row (or joined by an
+    //  unbonded flat-joint face, which a new bond may not replace)?
     bool bonded(std::int32_t i, std::int32_t j) const;
+
+    //- Is row r kept by compaction: intact, or an unbonded face?
+    bool kept(std::size_t r) const
+    {
+        return rows_[r].alive || (nElements_ && faces_[r].unbonded);
+    }
+
+    //- Flat joints: end every unbonded face (their rows go at the next
+    //  compaction; clearLoading: a face without bond is contact history)
+    void endUnbondedFaces();
 
     //- Insert one new intact row at its place (b.i < b.j); with flat
     //  joints, its face and nElements() element states
@@ -94,7 +108,7 @@ public:
         --nIntact_;
     }
 
-    //- Drop the broken rows
+    //- Drop the broken rows (an unbonded flat-joint face is kept)
     void compact();
 
     //- The particles renumbered by newIndex (a permutation): rows remapped,
@@ -123,7 +137,8 @@ public:
     }
 
 private:
-    //- Keep the rows for which keep(row) is true, in order (with faces)
+    //- Keep the rows r for which keep(r) is true, in order (with faces;
+    //  keep(r) is called once per row, in order, before row r moves)
     template<class Keep>
     void keepRows(Keep&& keep);
 

@@ -314,7 +314,8 @@ std::size_t World::bondContacts()
         }
         if
         (
-            existing != rows.end() && existing->alive
+            existing != rows.end()
+         && bonds_.kept(std::size_t(existing - rows.begin()))
          && pairKey(existing->i, existing->j) == key
         )
         {
@@ -600,6 +601,7 @@ void World::clearLoading()
     symmetryPlanes_.clear();
     breaks_.clear();
     pairs_.clear();
+    bonds_.endUnbondedFaces();
     bonds_.compact();
     const std::size_t n = p_.size();
     for (std::size_t i = 0; i < n; ++i)

@@ -414,6 +414,7 @@ void writeState(const World& w, const std::string& path)
                 p.field("cohesion", s, [](const F& e) { return e.cohesion; });
                 p.field("tanPhi", s, [](const F& e) { return e.tanPhi; });
                 p.field("friction", s, [](const F& e) { return e.friction; });
+                p.field("unbonded", s, [](const F& e) { return e.unbonded; });
             }
             {
                 Handle g = makeGroup(ctx, file, "faceElements");
@@ -672,13 +673,14 @@ void readState(World& w, const std::string& path)
         const auto cohesion = p.get<double>("cohesion", nf);
         const auto tanPhi = p.get<double>("tanPhi", nf);
         const auto friction = p.get<double>("friction", nf);
+        const auto unbonded = p.get<std::int32_t>("unbonded", nf);
         n.faces.resize(nf);
         for (std::size_t k = 0; k < nf; ++k)
         {
             n.faces[k] = models::FlatJointFace
             {
                 t1[k], radius[k], kn[k], ks[k], sigmaC[k], cohesion[k],
-                tanPhi[k], friction[k]
+                tanPhi[k], friction[k], unbonded[k] != 0 ? 1 : 0, 0
             };
         }
         Handle ge = openGroup(ctx, file, "faceElements");

@@ -116,16 +116,29 @@ std::size_t pairLoop
             {
                 mr[q] = {0, 0, 0};
             }
-            if (u.nBonded == 0)
+            if (row.alive && u.nBonded == 0)
             {
-                // The last bonded element: the bond is broken
+                // The last bonded element: the bond is broken; the face
+                // stays, unbonded, while any element is closed
                 if (breaks.size() > nBreaks0)
                 {
                     breaks.back().last = 1;
                 }
                 bonds.markBroken(b);
-                c.bond = -1;
                 ++broken;
+                faces[b].unbonded = u.nClosed > 0 ? 1 : 0;
+                if (!faces[b].unbonded)
+                {
+                    c.bond = -1;
+                }
+            }
+            else if (!row.alive && u.nClosed == 0)
+            {
+                // An unbonded face that has opened everywhere ends: the
+                // pair is an ordinary contact from now on (the row goes at
+                // the next rebuild)
+                faces[b].unbonded = 0;
+                c.bond = -1;
             }
         }
         else if (k.gap < 0.0)

@@ -107,6 +107,11 @@ struct FlatJointFace
     double cohesion;     //!< c of a bonded element [Pa]
     double tanPhi;       //!< tan(phi) of a bonded element [-]
     double friction;     //!< mu of an unbonded element [-]
+    //- 1 once no element is bonded while the face is still closed: an
+    //  unbonded flat joint, kept (compression, friction, interlock) until
+    //  every element has opened
+    std::int32_t unbonded = 0;
+    std::int32_t pad_ = 0;
 };
 
 //- One element's state
@@ -125,6 +130,7 @@ struct FaceUpdate
     Vec3 force{0, 0, 0};    //!< on B [N]
     Vec3 moment{0, 0, 0};   //!< on B about the contact point [N m]
     int nBonded = 0;        //!< bonded elements after the update
+    int nClosed = 0;        //!< elements with gap <= 0 after the update
 };
 
 //- An in-plane unit vector for a normal n (the face's initial t1)
@@ -199,6 +205,7 @@ FaceUpdate updateFlatJoint
             }
         }
         u.nBonded += st.bonded;
+        u.nClosed += st.gap <= 0.0;
         const Vec3 F = st.fn*k.n + st.fs;
         u.force += F;
         u.moment += cross(r, F);

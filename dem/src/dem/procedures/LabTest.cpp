@@ -567,6 +567,7 @@ double labForceRatio(const World& w)
     const Particles& P = w.particles();
     const models::ContactStiffness stiffness = w.contactStiffness();
     const std::vector<models::Bond>& bonds = w.bonds();
+    const bool flat = w.bondStore().flatJoint();
     double fSum = 0.0;
     std::size_t nc = 0;
     for (const Pair& c : w.pairs())
@@ -580,7 +581,13 @@ double labForceRatio(const World& w)
             f -= stiffness.pair(c.i, c.j).kn*gap;
             carries = true;
         }
-        if (c.bond >= 0 && bonds[c.bond].alive)
+        if (c.bond >= 0 && flat)
+        {
+            // a flat joint's face (bonded or not) replaces the contact
+            f = std::abs(bonds[c.bond].fn) + norm(bonds[c.bond].fs);
+            carries = true;
+        }
+        else if (c.bond >= 0 && bonds[c.bond].alive)
         {
             f = std::abs(f - bonds[c.bond].fn) + norm(bonds[c.bond].fs);
             carries = true;
