@@ -1,12 +1,15 @@
 // bpmDemBench: throughput of the libdem step loop.
 //
-//   bpmDemBench -case bonded|granular -n N -ratio R -steps S [-seed K]
-//               [-skin S]   (Verlet skin in units of the smallest radius)
+//   bpmDemBench -case bonded|flatJoint|granular -n N -ratio R -steps S
+//               [-seed K] [-skin S]   (Verlet skin in units of rMin)
+//               [-elements NrxNa]     (flatJoint: the face, default 2x4)
 //
 // Builds a dense box (radius expansion to porosity 0.4, radii uniform in
 // [rMax/R, rMax]), then times only the stepping:
 //   bonded   every initial contact carries a parallel bond (strong enough
 //            not to break), damping 0.7, top platen moving slowly inward;
+//   flatJoint the same with flat joints (Nr x Na elements, a tenth
+//            gapped) instead of parallel bonds;
 //   granular no bonds, no damping, random velocities so that the Verlet list
 //            is rebuilt every few tens of steps.
 // The last line is `particle-steps/s: <value>`.
@@ -26,8 +29,8 @@ void usage()
     std::fprintf
     (
         stderr,
-        "Usage: bpmDemBench -case bonded|granular -n N -ratio R -steps S"
-        " [-seed K] [-skin S]\n"
+        "Usage: bpmDemBench -case bonded|flatJoint|granular -n N -ratio R"
+        " -steps S [-seed K] [-skin S] [-elements NrxNa]\n"
     );
     std::exit(1);
 }
@@ -41,6 +44,7 @@ int main(int argc, char** argv)
     long steps = 1000;
     unsigned long seed = 1;
     double skinFactor = 0.0;   // skin in units of rMin; 0: library default
+    int nRadial = 2, nAngular = 4;
     for (int a = 1; a < argc; ++a)
     {
         const std::string k = argv[a];
@@ -53,9 +57,18 @@ int main(int argc, char** argv)
         else if (k == "-steps") { steps = std::atol(val); }
         else if (k == "-seed") { seed = std::strtoul(val, nullptr, 10); }
         else if (k == "-skin") { skinFactor = std::atof(val); }
+        else if (k == "-elements")
+        {
+            if (std::sscanf(val, "%dx%d", &nRadial, &nAngular) != 2)
+            {
+                usage();
+            }
+        }
         else { usage(); }
     }
-    if ((mode != "bonded" && mode != "granular") || n < 2 || !(ratio >= 1)
+    const bool flat = mode == "flatJoint";
+    const bool bonded = mode == "bonded" || flat;
+    if ((!bonded && mode != "granular") || n < 2 || !(ratio >= 1)
      || steps < 1)
     {
         usage();
@@ -88,20 +101,28 @@ int main(int argc, char** argv)
     bp.tensileStrength = 1e12;
     bp.cohesion = 1e12;
     bp.gapTolerance = 0.05*pp.rMin;
+    if (flat)
+    {
+        bp.model = dem::BondParameters::Model::flatJoint;
+        bp.flatJoint.radialElements = nRadial;
+        bp.flatJoint.angularElements = nAngular;
+        bp.flatJoint.gappedFraction = 0.1;
+        bp.flatJoint.residualFriction = 0.5;
+    }
     dem::IntegrationParameters ip;
-    ip.damping = mode == "bonded" ? 0.7 : 0.0;
+    ip.damping = bonded ? 0.7 : 0.0;
     ip.skin = skinFactor*pp.rMin;
 
     dem::World world(cp, bp, ip, seed);
     dem::addPacking(world, pk, 2600.0, 0.0);
-    if (mode == "bonded")
+    if (bonded)
     {
         world.bondContacts();
     }
     world.initialise();
     const double dt = world.timeStep();
     const double L = pk.hi.z - pk.lo.z;
-    if (mode == "bonded")
+    if (bonded)
     {
         dem::Wall& top = world.wall(dem::BoxWall::zMax);
         top.motion = dem::Wall::Motion::velocity;
@@ -132,6 +153,10 @@ int main(int argc, char** argv)
     const auto& st = world.statistics();
 
     std::printf("case:                  %s\n", mode.c_str());
+    if (flat)
+    {
+        std::printf("face elements:         %d x %d\n", nRadial, nAngular);
+    }
     std::printf("particles:             %zu\n", world.particles().size());
     std::printf("radius ratio:          %g\n", ratio);
     std::printf("porosity:              %.3f\n", pk.porosity);
