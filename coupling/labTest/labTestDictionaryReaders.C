@@ -19,6 +19,7 @@ const Foam::bpmCompat::enumNames<dem::LabTestType> Foam::bpm::labTestTypeNames
     { dem::LabTestType::uniaxialCompression, "uniaxialCompression" },
     { dem::LabTestType::directTension, "directTension" },
     { dem::LabTestType::brazilian, "brazilian" },
+    { dem::LabTestType::triaxial, "triaxial" },
 });
 
 
@@ -207,6 +208,11 @@ dem::LabTestParameters Foam::bpm::readLabTestParameters
         dict, "discThickness", p.discThickness, nonNegative,
         "a thickness >= 0 [m] (0: min(Ly, D/2))"
     );
+    p.confiningTolerance = getCheckedOrDefault
+    (
+        dict, "confiningTolerance", p.confiningTolerance, fraction,
+        "a relative tolerance in (0, 1) of the walls' stress on sigma_3"
+    );
 
     return p;
 }
@@ -244,6 +250,14 @@ void Foam::bpm::checkLabTestGeometry
                 "a thickness <= Ly = " + Foam::name(L.y) + " m of the sample"
             );
         }
+    }
+
+    if (test == dem::LabTestType::triaxial && !dem::labTestBox(sample, lo, hi))
+    {
+        FatalIOErrorInFunction(dict)
+            << "The triaxial test needs the sample's box walls (a sample of"
+            << " bpmGenerateSample has them); this sample has none" << nl
+            << exit(FatalIOError);
     }
 
     if (test == dem::LabTestType::directTension && p.gripDepth > 0)

@@ -446,3 +446,115 @@ TEST_CASE("lab test: UCS/T rises as the moment factor beta falls",
     }
     CHECK(previous > 2.0*first);
 }
+
+
+TEST_CASE("lab test: the Mohr-Coulomb and Hoek-Brown fits recover their "
+          "envelopes", "[unit][labtest][triaxial]")
+{
+    // Mohr-Coulomb c = 10 MPa, phi = 35 deg: sigma_1 = a + b sigma_3
+    const double c = 10e6, phi = 35*pi/180;
+    const double b = (1 + std::sin(phi))/(1 - std::sin(phi));
+    const double a = 2*c*std::cos(phi)/(1 - std::sin(phi));
+    const std::vector<double> s3 = {0, 5e6, 10e6, 20e6};
+    std::vector<double> s1;
+    for (double s : s3) { s1.push_back(a + b*s); }
+    StrengthEnvelope e = fitStrengthEnvelope(s3, s1);
+    CHECK(e.cohesion == Approx(c).epsilon(1e-12));
+    CHECK(e.frictionAngle == Approx(phi).epsilon(1e-12));
+    CHECK(e.r2MohrCoulomb == Approx(1).epsilon(1e-12));
+
+    // Hoek-Brown sigma_ci = 70 MPa, m_i = 10 (s = 1, a = 1/2)
+    const double sci = 70e6, mi = 10;
+    s1.clear();
+    for (double s : s3) { s1.push_back(s + sci*std::sqrt(mi*s/sci + 1)); }
+    e = fitStrengthEnvelope(s3, s1);
+    CHECK(e.sigmaCi == Approx(sci).epsilon(1e-12));
+    CHECK(e.mi == Approx(mi).epsilon(1e-12));
+    CHECK(e.r2HoekBrown == Approx(1).epsilon(1e-12));
+
+    // One confinement: no envelope
+    e = fitStrengthEnvelope({5e6, 5e6}, {60e6, 61e6});
+    CHECK(std::isnan(e.cohesion));
+    CHECK(std::isnan(e.mi));
+    CHECK_THROWS_AS(fitStrengthEnvelope({1, 2}, {1}), std::invalid_argument);
+}
+
+
+TEST_CASE("lab test: triaxial E of a bonded cubic lattice under sigma_3 is "
+          "the uniaxial one", "[physics][labtest][triaxial]")
+{
+    // The lattice of the uniaxial test under sigma_3 = 0.2 MPa: its
+    // columns do not couple (nu = 0) and the contacts are linear, so the
+    // deviator's slope is the same analytic E; the lateral servo walls
+    // hold sigma_3 while the platens load
+    const double R = 0.5e-3;
+    const int N = 8;
+    const World sample = cubicLattice(3, 3, N, R);
+    const double Ec = 1e8, Eb = 1e8;
+    const double k = 2*R*Ec + Eb/(2*R)*pi*R*R;
+    const double kw = 2*R*Ec;
+    const double E = N/(2*R*((N - 1)/k + 2/kw));
+
+    LabTestParameters p;
+    p.strainRate = 0.2;
+    p.maxStrain = 2e-3;
+    p.recordStrain = 2e-5;
+    p.confiningStress = 2e5;
+    const LabTestResult r = triaxialCompression(sample, p);
+    std::printf("triaxial cubic lattice: E %.9g Pa (analytic %.9g), nu %.3g,"
+        " sigma_1 %.6g Pa, q %.6g Pa, %llu confinement steps\n",
+        r.youngModulus, E, r.poissonRatio, r.strength, r.deviatorStrength,
+        (unsigned long long)r.confineSteps);
+    CHECK(r.test == LabTestType::triaxial);
+    CHECK(r.confineConverged);
+    CHECK(r.broken == 0);
+    CHECK(r.youngModulus == Approx(E).epsilon(0.005));   // as uniaxial
+    // nu = 0 up to the lateral servo's tracking: the walls move by the
+    // force error they correct (measured 1.1e-3)
+    CHECK(std::abs(r.poissonRatio) < 5e-3);
+    CHECK(r.strength == Approx(r.deviatorStrength + 2e5).epsilon(1e-12));
+    // sigma_1 at maxStrain: sigma_3 + E maxStrain (0.5 %)
+    CHECK(r.deviatorStrength == Approx(E*2e-3).epsilon(0.01));
+    CHECK_THROWS_AS
+    (
+        triaxialCompression(sample, LabTestParameters()), std::invalid_argument
+    );
+}
+
+
+TEST_CASE("lab test: triaxial peak strength rises with the confinement, "
+          "giving a friction angle and cohesion", "[physics][labtest][triaxial]")
+{
+    const World sample = randomSample(5e5, 5e6);
+    LabTestParameters p;
+    p.strainRate = 1.0;
+    p.maxStrain = 0.03;
+    p.recordStrain = 5e-5;
+    std::vector<double> s3, s1;
+    const LabTestResult u = uniaxialCompression(sample, p);
+    s3.push_back(0);
+    s1.push_back(u.strength);
+    for (double c : {2e5, 5e5})
+    {
+        p.confiningStress = c;
+        const LabTestResult r = triaxialCompression(sample, p);
+        CHECK(r.confineConverged);
+        s3.push_back(c);
+        s1.push_back(r.strength);
+    }
+    const StrengthEnvelope e = fitStrengthEnvelope(s3, s1);
+    std::printf("triaxial random sample: sigma_1 %.4g, %.4g, %.4g Pa at "
+        "sigma_3 0, 0.2, 0.5 MPa; c %.4g Pa, phi %.2f deg (R2 %.3f), "
+        "m_i %.3g; sigma_ci/UCS %.3f\n", s1[0], s1[1], s1[2], e.cohesion,
+        e.frictionAngle*180/pi, e.r2MohrCoulomb, e.mi,
+        u.crackInitiation/u.strength);
+    CHECK(s1[1] > s1[0]);
+    CHECK(s1[2] > s1[1]);
+    // A frictional bonded material (contact friction 0.5: 26.6 deg at a
+    // contact): a macroscopic angle between 10 and 60 deg, c > 0
+    CHECK(e.frictionAngle*180/pi > 10);
+    CHECK(e.frictionAngle*180/pi < 60);
+    CHECK(e.cohesion > 0);
+    CHECK(u.crackInitiation > 0);
+    CHECK(u.crackInitiation < u.strength);
+}

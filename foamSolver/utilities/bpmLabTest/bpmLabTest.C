@@ -20,7 +20,14 @@ Description
     - directTension: grips of the bonded particles near the top and bottom
       faces pulled apart; tensile strength T;
     - brazilian: a disc (axis y) cut from the sample, loaded across a
-      diameter between two platens; sigma_t = 2F/(pi D t).
+      diameter between two platens; sigma_t = 2F/(pi D t);
+    - triaxial: for each confining stress sigma_3 of confiningStresses, the
+      six box walls servo to sigma_3, then the zMin/zMax walls load while
+      the lateral walls hold it; peak sigma_1, E and nu from the deviator,
+      and over the series the Mohr-Coulomb (c, phi) and Hoek-Brown (m_i)
+      fits (sigma_3 = 0: uniaxial compression).
+    Uniaxial and triaxial also give the crack initiation stress sigma_ci
+    (the stress when the breaks reach 1 % of those at the peak).
 
     Servo-free: platens and grips move at a set strain rate. With
     rateCheck the test is repeated at half the rate and the relative change
@@ -35,7 +42,10 @@ Description
       bonds broken (tension, shear), a row every recordStrain;
     - results.dat: strength, E, nu, peak strain, geometry, run figures and,
       with rateCheck, the half-rate results and the changes;
-    - curveHalfRate.dat with rateCheck.
+    - curveHalfRate.dat with rateCheck;
+    triaxial: the same in triaxial/sigma3_<MPa>MPa/ for each confinement,
+    and triaxial/envelope.dat (sigma_3, sigma_1, q, E, nu, sigma_ci/q per
+    confinement; c, phi, sigma_ci and m_i of the fits).
     plotLabTest (beside this source) draws them into curve.png.
 
     A bad entry stops with FATAL IO ERROR naming the file and the keyword;
@@ -57,6 +67,7 @@ Usage
     constant/labTestProperties (optional with -test):
     \verbatim
     test            uniaxialCompression;  // | directTension | brazilian
+                                          // | triaxial
     sample          "constant/sample.h5"; // relative to the case
     rateCheck       yes;                  // also at strainRate/2
 
@@ -75,6 +86,7 @@ Usage
 #include "IOdictionary.H"
 #include "OFstream.H"
 #include "OSspecific.H"
+#include "mathematicalConstants.H"
 
 #include "demDictionaryReaders.H"
 #include "labTestDictionaryReaders.H"
@@ -155,6 +167,7 @@ void appendResults
     const bool brazilian = r.test == dem::LabTestType::brazilian;
     const char* name =
         r.test == dem::LabTestType::uniaxialCompression ? "UCS"
+      : r.test == dem::LabTestType::triaxial ? "sigma_1"
       : (brazilian ? "sigma_t = 2F/(pi D t)" : "T");
 
     rows.push_back
@@ -192,6 +205,25 @@ void appendResults
         rows.push_back
         ({
             "fitR2" + suffix, r.fitR2, "-", "R^2 of the E line"
+        });
+    }
+    if
+    (
+        r.test == dem::LabTestType::uniaxialCompression
+     || r.test == dem::LabTestType::triaxial
+    )
+    {
+        const scalar peak = r.strength - r.confiningStress;
+        rows.push_back
+        ({
+            "crackInitiation" + suffix, r.crackInitiation, "Pa",
+            "sigma_ci (triaxial: of q): the stress when the breaks reach"
+            " 1 % of the peak's"
+        });
+        rows.push_back
+        ({
+            "crackInitiationRatio" + suffix, r.crackInitiation/peak, "-",
+            "sigma_ci/UCS (triaxial: over the peak q)"
         });
     }
     rows.push_back
@@ -281,6 +313,7 @@ void report(const dem::LabTestResult& r, const char* heading)
     Info<< nl << "Results" << heading << nl
         << "    strength              " << r.strength << " Pa ("
         << (r.test == dem::LabTestType::uniaxialCompression ? "UCS"
+          : r.test == dem::LabTestType::triaxial ? "sigma_1"
           : (brazilian ? "sigma_t = 2F/(pi D t)" : "T")) << ")" << nl
         << "    peak force            " << r.peakForce << " N at axial"
         << " strain " << r.peakStrain << nl;
@@ -298,161 +331,68 @@ void report(const dem::LabTestResult& r, const char* heading)
         << r.duration << " s), " << r.seconds << " s wall clock" << nl;
 }
 
-} // End anonymous namespace
-
-
-// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
-
-int main(int argc, char *argv[])
+//- postProcessing/labTest/triaxial/<this>/ of one confinement
+word confinementDir(const scalar sigma3)
 {
-    argList::addNote
-    (
-        "Run a numerical lab test (uniaxialCompression, directTension or"
-        " brazilian) on the bonded sample constant/sample.h5; curve and"
-        " results in postProcessing/labTest/<test>/"
-    );
-    argList::noParallel();
-    argList::noFunctionObjects();
-    argList::addOption
-    (
-        "test",
-        "name",
-        "uniaxialCompression | directTension | brazilian"
-        " (overrides 'test' in constant/labTestProperties)"
-    );
-    argList::addBoolOption
-    (
-        "rateCheck",
-        "also run at half the strain rate and report the change"
-    );
+    return word("sigma3_" + Foam::name(sigma3/1e6) + "MPa");
+}
 
-    #include "setRootCase.H"
-    #include "createTime.H"
 
-    // ---- input: every entry checked before the sample is read ------------
-
-    IOdictionary labTestProperties
-    (
-        IOobject
-        (
-            "labTestProperties",
-            runTime.constant(),
-            runTime,
-            IOobject::READ_IF_PRESENT,
-            IOobject::NO_WRITE
-        )
-    );
-    const bool haveDict = isFile(labTestProperties.objectPath());
-
-    dem::LabTestType test = dem::LabTestType::uniaxialCompression;
-    if (args.found("test"))
+//- The triaxial series: one row per confinement and the envelopes
+void writeEnvelope
+(
+    const fileName& file,
+    const fileName& caseDir,
+    const fileName& samplePath,
+    const std::vector<dem::LabTestResult>& results,
+    const dem::StrengthEnvelope& e
+)
+{
+    OFstream os(file);
+    os.precision(10);
+    const scalar deg = 180/constant::mathematical::pi;
+    os  << "# bpmLabTest triaxial series: peak axial stress sigma_1 against"
+        << " the confinement sigma_3 (0: uniaxial compression)" << nl
+        << "# case " << caseDir << nl
+        << "# sample " << samplePath << nl
+        << "# Mohr-Coulomb: sigma_1 = 2 c cos(phi)/(1 - sin(phi)) + sigma_3"
+        << " (1 + sin(phi))/(1 - sin(phi)), least squares" << nl
+        << "#   cohesion " << e.cohesion << " Pa, frictionAngle "
+        << e.frictionAngle*deg << " deg, R2 " << e.r2MohrCoulomb << nl
+        << "# Hoek-Brown (s = 1, a = 1/2): (sigma_1 - sigma_3)^2 = sigma_ci^2"
+        << " + m_i sigma_ci sigma_3, least squares" << nl
+        << "#   sigmaCi " << e.sigmaCi << " Pa, mi " << e.mi << ", R2 "
+        << e.r2HoekBrown << nl
+        << "# crack initiation: stress (q in triaxial) at 1 % of the peak's"
+        << " breaks, over the peak q" << nl
+        << "# units: Pa Pa Pa Pa - - - -" << nl
+        << "# sigma3\tsigma1\tq\tyoungModulus\tpoissonRatio\t"
+        << "crackInitiationRatio\tbondsBroken\tconfineConverged" << nl;
+    for (const dem::LabTestResult& r : results)
     {
-        const word name(args.get<word>("test"));
-        if (!bpm::labTestTypeNames.found(name))
-        {
-            FatalErrorInFunction
-                << "Unknown -test " << name << "; expected one of "
-                << flatOutput(bpm::labTestTypeNames.names()) << nl
-                << exit(FatalError);
-        }
-        test = bpm::labTestTypeNames[name];
+        const scalar q = r.strength - r.confiningStress;
+        os  << r.confiningStress << tab << r.strength << tab << q << tab
+            << r.youngModulus << tab << r.poissonRatio << tab
+            << r.crackInitiation/q << tab << label(r.broken) << tab
+            << label(r.confineConverged) << nl;
     }
-    else if (haveDict)
-    {
-        test = bpmCompat::getEnum
-        (
-            bpm::labTestTypeNames, "test", labTestProperties
-        );
-    }
-    else
-    {
-        FatalErrorInFunction
-            << "No test chosen: give -test "
-            << flatOutput(bpm::labTestTypeNames.names()) << " or a 'test'"
-            << " entry in " << labTestProperties.objectPath() << nl
-            << exit(FatalError);
-    }
-    const word testName(bpm::labTestTypeNames[test]);
+}
 
-    const dictionary& coeffs =
-        labTestProperties.subOrEmptyDict(testName + "Coeffs");
-    const dem::LabTestParameters params = bpm::readLabTestParameters(coeffs);
 
-    const bool rateCheck =
-        args.found("rateCheck")
-     || bpm::getSwitchOrDefault(labTestProperties, "rateCheck", false);
-
-    fileName samplePath
-    (
-        labTestProperties.getOrDefault<fileName>
-        (
-            "sample",
-            fileName("constant/sample.h5")
-        )
-    );
-    samplePath.expand();
-    if (!samplePath.isAbsolute())
-    {
-        samplePath = runTime.globalPath()/samplePath;
-    }
-
-    // ---- the sample --------------------------------------------------------
-
-    if (!isFile(samplePath))
-    {
-        if (labTestProperties.found("sample"))
-        {
-            FatalIOErrorInFunction(labTestProperties)
-                << "Entry 'sample' in " << labTestProperties.objectPath()
-                << ": the sample file " << samplePath << " does not exist"
-                << " (bpmGenerateSample writes constant/sample.h5)" << nl
-                << exit(FatalIOError);
-        }
-        FatalErrorInFunction
-            << "The sample file " << samplePath << " does not exist"
-            << " (bpmGenerateSample writes constant/sample.h5)" << nl
-            << exit(FatalError);
-    }
-
-    dem::World sample
-    {
-        dem::ContactParameters{},
-        dem::BondParameters{},
-        dem::IntegrationParameters{}
-    };
-    try
-    {
-        dem::io::readState(sample, samplePath);
-    }
-    catch (const std::exception& e)
-    {
-        FatalErrorInFunction
-            << "Cannot read the sample file " << samplePath << nl
-            << "    " << e.what() << nl
-            << exit(FatalError);
-    }
-
-    bpm::checkLabTestGeometry(coeffs, test, params, sample);
-
-    dem::Vec3 lo, hi;
-    const bool boxWalls = dem::labTestBox(sample, lo, hi);
-    Info<< "Lab test " << testName << " on " << runTime.relativePath(samplePath)
-        << nl
-        << "    sample: " << label(sample.particles().size()) << " particles, "
-        << label(sample.nBonds()) << " bonds, box (" << lo.x << ' ' << lo.y
-        << ' ' << lo.z << ") (" << hi.x << ' ' << hi.y << ' ' << hi.z << ")"
-        << (boxWalls ? " (walls)" : " (particle extent)") << nl
-        << "    strain rate " << params.strainRate << " 1/s, maxStrain "
-        << params.maxStrain << ", stop below " << params.stopFraction
-        << " x peak, fit range [" << params.fitLow << ", " << params.fitHigh
-        << "] x peak" << (rateCheck ? ", with the rate check at half rate"
-          : "") << nl << endl;
-
-    const fileName outDir
-    (
-        runTime.globalPath()/"postProcessing"/"labTest"/testName
-    );
-
+//- Run one test (with the rate check) and write its curve and results to
+//  outDir; returns the result at the strain rate
+dem::LabTestResult runAndWrite
+(
+    const Time& runTime,
+    const dem::LabTestType test,
+    const dem::World& sample,
+    const dem::LabTestParameters& params,
+    const bool rateCheck,
+    const fileName& outDir,
+    const fileName& samplePath
+)
+{
+    const word testName(dem::labTestName(test));
     // ---- the test ----------------------------------------------------------
 
     const dem::LabTestLog log = [](const std::string& line)
@@ -577,6 +517,29 @@ int main(int argc, char *argv[])
             "fitHigh", params.fitHigh, "-", "E fit range: to this x peak"
         });
     }
+    if (test == dem::LabTestType::triaxial)
+    {
+        rows.push_back
+        ({
+            "confiningStress", r.confiningStress, "Pa",
+            "sigma_3 held by the lateral walls"
+        });
+        rows.push_back
+        ({
+            "deviatorStrength", r.deviatorStrength, "Pa",
+            "peak q = sigma_1 - sigma_3 (the curve's stress is q)"
+        });
+        rows.push_back
+        ({
+            "confineSteps", scalar(r.confineSteps), "-",
+            "DEM steps of the servo confinement before loading"
+        });
+        rows.push_back
+        ({
+            "confineConverged", scalar(r.confineConverged), "-",
+            "1: every wall within confiningTolerance of sigma_3"
+        });
+    }
     appendResults(rows, r, "");
     if (rateCheck)
     {
@@ -616,6 +579,239 @@ int main(int argc, char *argv[])
     writeResults(outDir/"results.dat", runTime.globalPath(), samplePath, rows);
     Info<< "Wrote " << runTime.relativePath(outDir/"results.dat") << nl
         << endl;
+
+    return r;
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
+
+int main(int argc, char *argv[])
+{
+    argList::addNote
+    (
+        "Run a numerical lab test (uniaxialCompression, directTension,"
+        " brazilian or a triaxial series) on the bonded sample"
+        " constant/sample.h5; curve and results in"
+        " postProcessing/labTest/<test>/"
+    );
+    argList::noParallel();
+    argList::noFunctionObjects();
+    argList::addOption
+    (
+        "test",
+        "name",
+        "uniaxialCompression | directTension | brazilian | triaxial"
+        " (overrides 'test' in constant/labTestProperties)"
+    );
+    argList::addBoolOption
+    (
+        "rateCheck",
+        "also run at half the strain rate and report the change"
+    );
+
+    #include "setRootCase.H"
+    #include "createTime.H"
+
+    // ---- input: every entry checked before the sample is read ------------
+
+    IOdictionary labTestProperties
+    (
+        IOobject
+        (
+            "labTestProperties",
+            runTime.constant(),
+            runTime,
+            IOobject::READ_IF_PRESENT,
+            IOobject::NO_WRITE
+        )
+    );
+    const bool haveDict = isFile(labTestProperties.objectPath());
+
+    dem::LabTestType test = dem::LabTestType::uniaxialCompression;
+    if (args.found("test"))
+    {
+        const word name(args.get<word>("test"));
+        if (!bpm::labTestTypeNames.found(name))
+        {
+            FatalErrorInFunction
+                << "Unknown -test " << name << "; expected one of "
+                << flatOutput(bpm::labTestTypeNames.names()) << nl
+                << exit(FatalError);
+        }
+        test = bpm::labTestTypeNames[name];
+    }
+    else if (haveDict)
+    {
+        test = bpmCompat::getEnum
+        (
+            bpm::labTestTypeNames, "test", labTestProperties
+        );
+    }
+    else
+    {
+        FatalErrorInFunction
+            << "No test chosen: give -test "
+            << flatOutput(bpm::labTestTypeNames.names()) << " or a 'test'"
+            << " entry in " << labTestProperties.objectPath() << nl
+            << exit(FatalError);
+    }
+    const word testName(bpm::labTestTypeNames[test]);
+
+    const dictionary& coeffs =
+        labTestProperties.subOrEmptyDict(testName + "Coeffs");
+    const dem::LabTestParameters params = bpm::readLabTestParameters(coeffs);
+
+    // The triaxial series' confinements [Pa] (0: uniaxial compression)
+    scalarList confiningStresses;
+    if (test == dem::LabTestType::triaxial)
+    {
+        if (!coeffs.found("confiningStresses"))
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Missing entry 'confiningStresses' in "
+                << labTestProperties.objectPath() << " (triaxialCoeffs):"
+                << " the confining stresses sigma_3 [Pa], e.g."
+                << " (0 5e6 10e6 20e6)" << nl << exit(FatalIOError);
+        }
+        coeffs.readEntry("confiningStresses", confiningStresses);
+        bool ok = !confiningStresses.empty();
+        for (const scalar s : confiningStresses)
+        {
+            ok = ok && s >= 0 && s <= bpm::maxMagnitude;
+        }
+        if (!ok)
+        {
+            FatalIOErrorInFunction(coeffs)
+                << "Entry 'confiningStresses' " << confiningStresses
+                << " in " << labTestProperties.objectPath()
+                << ": expected a non-empty list of stresses >= 0 [Pa]"
+                << nl << exit(FatalIOError);
+        }
+    }
+
+    const bool rateCheck =
+        args.found("rateCheck")
+     || bpm::getSwitchOrDefault(labTestProperties, "rateCheck", false);
+
+    fileName samplePath
+    (
+        labTestProperties.getOrDefault<fileName>
+        (
+            "sample",
+            fileName("constant/sample.h5")
+        )
+    );
+    samplePath.expand();
+    if (!samplePath.isAbsolute())
+    {
+        samplePath = runTime.globalPath()/samplePath;
+    }
+
+    // ---- the sample --------------------------------------------------------
+
+    if (!isFile(samplePath))
+    {
+        if (labTestProperties.found("sample"))
+        {
+            FatalIOErrorInFunction(labTestProperties)
+                << "Entry 'sample' in " << labTestProperties.objectPath()
+                << ": the sample file " << samplePath << " does not exist"
+                << " (bpmGenerateSample writes constant/sample.h5)" << nl
+                << exit(FatalIOError);
+        }
+        FatalErrorInFunction
+            << "The sample file " << samplePath << " does not exist"
+            << " (bpmGenerateSample writes constant/sample.h5)" << nl
+            << exit(FatalError);
+    }
+
+    dem::World sample
+    {
+        dem::ContactParameters{},
+        dem::BondParameters{},
+        dem::IntegrationParameters{}
+    };
+    try
+    {
+        dem::io::readState(sample, samplePath);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "Cannot read the sample file " << samplePath << nl
+            << "    " << e.what() << nl
+            << exit(FatalError);
+    }
+
+    bpm::checkLabTestGeometry(coeffs, test, params, sample);
+
+    dem::Vec3 lo, hi;
+    const bool boxWalls = dem::labTestBox(sample, lo, hi);
+    Info<< "Lab test " << testName << " on " << runTime.relativePath(samplePath)
+        << nl
+        << "    sample: " << label(sample.particles().size()) << " particles, "
+        << label(sample.nBonds()) << " bonds, box (" << lo.x << ' ' << lo.y
+        << ' ' << lo.z << ") (" << hi.x << ' ' << hi.y << ' ' << hi.z << ")"
+        << (boxWalls ? " (walls)" : " (particle extent)") << nl
+        << "    strain rate " << params.strainRate << " 1/s, maxStrain "
+        << params.maxStrain << ", stop below " << params.stopFraction
+        << " x peak, fit range [" << params.fitLow << ", " << params.fitHigh
+        << "] x peak" << (rateCheck ? ", with the rate check at half rate"
+          : "") << nl << endl;
+
+    const fileName outDir
+    (
+        runTime.globalPath()/"postProcessing"/"labTest"/testName
+    );
+
+    if (test != dem::LabTestType::triaxial)
+    {
+        runAndWrite(runTime, test, sample, params, rateCheck, outDir, samplePath);
+    }
+    else
+    {
+        // One run per confinement (0: uniaxial compression), then the
+        // envelopes through the peaks
+        std::vector<double> s3, s1;
+        std::vector<dem::LabTestResult> results;
+        for (const scalar sigma3 : confiningStresses)
+        {
+            dem::LabTestParameters p = params;
+            p.confiningStress = sigma3;
+            const dem::LabTestType t = sigma3 > 0
+              ? dem::LabTestType::triaxial
+              : dem::LabTestType::uniaxialCompression;
+            Info<< nl << "Confinement sigma_3 = " << sigma3 << " Pa" << nl;
+            results.push_back
+            (
+                runAndWrite
+                (
+                    runTime, t, sample, p, rateCheck,
+                    outDir/confinementDir(sigma3), samplePath
+                )
+            );
+            s3.push_back(sigma3);
+            s1.push_back(results.back().strength);
+        }
+        const dem::StrengthEnvelope e = dem::fitStrengthEnvelope(s3, s1);
+        writeEnvelope
+        (
+            outDir/"envelope.dat", runTime.globalPath(), samplePath,
+            results, e
+        );
+        Info<< nl << "Strength envelope over " << label(s3.size())
+            << " confinements" << nl
+            << "    Mohr-Coulomb  c " << e.cohesion << " Pa, phi "
+            << e.frictionAngle*180/constant::mathematical::pi << " deg (R^2 "
+            << e.r2MohrCoulomb << ")" << nl
+            << "    Hoek-Brown    sigma_ci " << e.sigmaCi << " Pa, m_i "
+            << e.mi << " (R^2 " << e.r2HoekBrown << ")" << nl
+            << "Wrote "
+            << runTime.relativePath(outDir/"envelope.dat") << nl << endl;
+    }
 
     runTime.printExecutionTime(Info);
 

@@ -303,6 +303,7 @@ void load
     r.nDensityScaled = w.nDensityScaled();
     r.strength = -std::numeric_limits<double>::max();
     double peakTime = 0.0;
+    std::size_t peakBroken = 0;
     row();
     double nextRow = p.recordStrain;
     double nextLog = p.progressFraction > 0
@@ -330,6 +331,7 @@ void load
             r.peakForce = F;
             r.peakStrain = e;
             peakTime = w.time() - t0;
+            peakBroken = r.broken;
         }
 
         const bool failed =
@@ -373,6 +375,22 @@ void load
     }
     r.steps = w.stepCount() - step0;
     r.duration = w.time() - t0;
+
+    // Crack initiation: the first row with 1 % of the peak's breaks
+    const double ciBreaks = std::max(1.0, std::ceil(0.01*double(peakBroken)));
+    r.crackInitiation = nan;
+    for (const LabTestPoint& q : r.curve)
+    {
+        if (q.time > peakTime)
+        {
+            break;
+        }
+        if (double(q.broken) >= ciBreaks)
+        {
+            r.crackInitiation = q.stress;
+            break;
+        }
+    }
 
     // E (and nu): the pre-peak rows within [fitLow, fitHigh] of the peak
     std::vector<double> eps, sig, lat;
@@ -486,6 +504,7 @@ const char* labTestName(LabTestType test)
         case LabTestType::uniaxialCompression: return "uniaxialCompression";
         case LabTestType::directTension: return "directTension";
         case LabTestType::brazilian: return "brazilian";
+        case LabTestType::triaxial: return "triaxial";
     }
     return "unknown";
 }
@@ -516,6 +535,9 @@ void checkLabTestParameters(const LabTestParameters& p)
     require(p.discDiameter >= 0, "discDiameter must be >= 0");
     require(p.discThickness >= 0, "discThickness must be >= 0");
     require(p.progressFraction >= 0, "progressFraction must be >= 0");
+    require(p.confiningStress >= 0, "confiningStress must be >= 0");
+    require(p.confiningTolerance > 0 && p.confiningTolerance < 1,
+            "confiningTolerance must be in (0, 1)");
 }
 
 
@@ -910,8 +932,185 @@ LabTestResult runLabTest
             return directTension(sample, p, log);
         case LabTestType::brazilian:
             return brazilian(sample, p, log);
+        case LabTestType::triaxial:
+            return triaxialCompression(sample, p, log);
     }
     throw std::invalid_argument("dem::runLabTest: unknown test");
+}
+
+
+LabTestResult triaxialCompression
+(
+    const World& sample, const LabTestParameters& p, const LabTestLog& log
+)
+{
+    checkLabTestParameters(p);
+    if (!(p.confiningStress > 0))
+    {
+        throw std::invalid_argument
+        (
+            "dem::triaxialCompression: confiningStress must be > 0 (at 0:"
+            " uniaxialCompression)"
+        );
+    }
+    const auto c0 = Clock::now();
+    const auto say = [&](const std::string& s) { if (log) { log(s); } };
+    LabTestResult r;
+    r.test = LabTestType::triaxial;
+    r.confiningStress = p.confiningStress;
+
+    World w(sample);
+    const Box box = sampleBox(w);
+    if (!box.walls)
+    {
+        throw std::invalid_argument
+        (
+            "dem::triaxialCompression: the sample has no box walls (a"
+            " sample of bpmGenerateSample has them)"
+        );
+    }
+    setPrismSection(r, box);
+    applyIntegration(w, p);
+    r.platenFriction = platenFriction(p, r);
+
+    // Phase 1b: every wall servo to sigma_3 (the locked-in stress of the
+    // genesis is replaced by the confinement), the walls' areas from the
+    // distances between the others (genesis's spans); the servo speed
+    // capped at the loading speed
+    const double sigma3 = p.confiningStress;
+    const double cap = p.strainRate*(box.hi.z - box.lo.z);
+    for (int k = 0; k < nBoxWalls; ++k)
+    {
+        Wall& W = w.wall(std::size_t(k));
+        W.motion = Wall::Motion::servo;
+        W.targetStress = sigma3;
+        W.gain = 0.0;
+        W.maxSpeed = cap;
+        W.velocity = Vec3{0, 0, 0};
+        W.friction = r.platenFriction;
+    }
+    const std::size_t nBreaks0 = w.breaks().size();
+    w.initialise();
+    const auto walls3 = [&]()
+    {
+        double worst = 0.0;
+        for (int k = 0; k < nBoxWalls; ++k)
+        {
+            worst = std::max
+            (
+                worst, std::abs(w.walls()[std::size_t(k)].stress - sigma3)
+            );
+        }
+        return worst/sigma3;
+    };
+    std::uint64_t steps = 0;
+    w.run(p.relaxMinSteps);
+    steps += p.relaxMinSteps;
+    double ratio = labForceRatio(w);
+    while
+    (
+        !(ratio < p.relaxForceRatio && walls3() <= p.confiningTolerance)
+     && steps < p.relaxMaxSteps
+    )
+    {
+        const std::uint64_t n = std::min<std::uint64_t>(50, p.relaxMaxSteps - steps);
+        w.run(n);
+        steps += n;
+        ratio = labForceRatio(w);
+    }
+    r.relaxSteps = r.confineSteps = steps;
+    r.relaxForceRatio = ratio;
+    r.relaxConverged = ratio < p.relaxForceRatio;
+    r.confineConverged = walls3() <= p.confiningTolerance;
+    r.relaxBroken = w.breaks().size() - nBreaks0;
+    {
+        std::ostringstream os;
+        os.precision(4);
+        os << "confinement: sigma_3 " << sigma3 << " Pa on the six walls, "
+           << steps << " steps, walls within " << 100*walls3() << " %"
+           << (r.confineConverged ? "" : " (NOT within confiningTolerance)")
+           << ", force ratio " << ratio
+           << (r.relaxConverged ? "" : " (NOT converged)") << ", "
+           << r.relaxBroken << " bonds broken";
+        say(os.str());
+    }
+
+    // Phase 3: the zMin/zMax walls load; the lateral walls hold sigma_3
+    startPlatens(w, 4, p, r);
+    w.initialise();
+    say(startLine(r, w));
+    const Wall& B = w.walls()[wallIndex(BoxWall::zMin)];
+    const Wall& T = w.walls()[wallIndex(BoxWall::zMax)];
+    const auto section = [&]()
+    {
+        const auto at = [&](BoxWall k) { return w.walls()[wallIndex(k)].point; };
+        return (at(BoxWall::xMax).x - at(BoxWall::xMin).x)
+              *(at(BoxWall::yMax).y - at(BoxWall::yMin).y);
+    };
+    const double L0 = r.length;
+    const double A0 = r.area;
+    load
+    (
+        w, p, r,
+        [&]()
+        {
+            const double sigma1 = 0.5*(B.normalForce + T.normalForce)/section();
+            return (sigma1 - sigma3)*A0;
+        },
+        [&]() { return (L0 - (T.point.z - B.point.z))/L0; },
+        -1.0, log
+    );
+    r.deviatorStrength = r.strength;
+    r.strength += sigma3;
+    r.seconds = secondsSince(c0);
+    return r;
+}
+
+
+StrengthEnvelope fitStrengthEnvelope
+(
+    const std::vector<double>& sigma3, const std::vector<double>& sigma1
+)
+{
+    if (sigma3.size() != sigma1.size())
+    {
+        throw std::invalid_argument
+        (
+            "dem::fitStrengthEnvelope: sigma_3 and sigma_1 differ in length"
+        );
+    }
+    StrengthEnvelope e;
+    e.cohesion = e.frictionAngle = e.r2MohrCoulomb = nan;
+    e.sigmaCi = e.mi = e.r2HoekBrown = nan;
+    std::vector<double> distinct(sigma3);
+    std::sort(distinct.begin(), distinct.end());
+    if (std::unique(distinct.begin(), distinct.end()) - distinct.begin() < 2)
+    {
+        return e;
+    }
+    double a, r2;
+    const double b = fitLine(sigma3, sigma1, a, r2);
+    if (b > 1 && a > 0)
+    {
+        const double s = (b - 1)/(b + 1);
+        e.frictionAngle = std::asin(s);
+        e.cohesion = a*(1 - s)/(2*std::cos(e.frictionAngle));
+        e.r2MohrCoulomb = r2;
+    }
+    std::vector<double> q2(sigma3.size());
+    for (std::size_t k = 0; k < q2.size(); ++k)
+    {
+        q2[k] = (sigma1[k] - sigma3[k])*(sigma1[k] - sigma3[k]);
+    }
+    double c0, r2h;
+    const double slope = fitLine(sigma3, q2, c0, r2h);
+    if (c0 > 0)
+    {
+        e.sigmaCi = std::sqrt(c0);
+        e.mi = slope/e.sigmaCi;
+        e.r2HoekBrown = r2h;
+    }
+    return e;
 }
 
 

@@ -1,6 +1,8 @@
 // LabTest: numerical laboratory tests on a bonded sample (SPEC 3, Lab
 // tests): uniaxial compression (UCS, E, nu), direct tension (T), the
-// Brazilian test (sigma_t = 2F/(pi D t)) and the loading-rate check.
+// Brazilian test (sigma_t = 2F/(pi D t)), the triaxial test (peak axial
+// stress under a confining stress, with the Mohr-Coulomb and Hoek-Brown
+// fits over confinements) and the loading-rate check.
 // Procedures after Potyondy & Cundall 2004 (doi:10.1016/j.ijrmms.2004.09.011,
 // sections 3.2-3.3) and the ISRM suggested methods (Brazilian: Bieniawski &
 // Hawkes 1978, doi:10.1016/0148-9062(78)91677-7).
@@ -43,6 +45,18 @@
 //   Brazilian        sigma = 2F/(pi D t), F the mean platen force, D and t
 //                    the nominal cut (disc axis along y, loaded along z)
 //   strength         the peak stress (UCS, T, sigma_t), tracked every step
+//   crack initiation the stress at the first curve row where the breaks
+//                    since loading began reach 1 % of those at the peak
+//                    (at least one): sigma_ci, reported as sigma_ci/UCS
+//   triaxial         release as uniaxial, then all six box walls servo to
+//                    the confining stress sigma_3 (phase 1b, until every
+//                    wall is within confiningTolerance of it and the force
+//                    ratio below relaxForceRatio); then the zMin/zMax walls
+//                    load as platens while the four lateral walls hold
+//                    sigma_3 by servo. The curve's stress is the deviator
+//                    q = sigma_1 - sigma_3, sigma_1 the mean platen force
+//                    over the present cross-section between the lateral
+//                    walls; strength = sigma_3 + peak q, E and nu from q
 //   E                slope of the least-squares line stress vs axial strain
 //                    through the curve rows before the peak whose stress is
 //                    within [fitLow, fitHigh] of the peak (default 10-50 %:
@@ -67,9 +81,12 @@ namespace dem
 
 class World;
 
-enum class LabTestType { uniaxialCompression, directTension, brazilian };
+enum class LabTestType
+{
+    uniaxialCompression, directTension, brazilian, triaxial
+};
 
-//- "uniaxialCompression", "directTension", "brazilian"
+//- "uniaxialCompression", "directTension", "brazilian", "triaxial"
 const char* labTestName(LabTestType test);
 
 //- Inputs of a lab test; entries a test does not use are ignored
@@ -105,6 +122,9 @@ struct LabTestParameters
     // ---- Brazilian ----
     double discDiameter = 0.0;    //!< D [m]; 0: min(Lx, Lz) of the box
     double discThickness = 0.0;   //!< t [m]; 0: min(Ly, D/2)
+    // ---- triaxial ----
+    double confiningStress = 0.0;     //!< sigma_3 [Pa], >= 0
+    double confiningTolerance = 0.01; //!< walls within this of sigma_3 [-]
 
     //- Progress lines at every this fraction of maxStrain (0: none)
     double progressFraction = 0.1;
@@ -131,7 +151,13 @@ struct LabTestResult
     std::vector<LabTestPoint> curve;
 
     // ---- results ----
-    double strength = 0.0;        //!< peak stress: UCS, T or sigma_t [Pa]
+    double strength = 0.0;        //!< peak stress: UCS, T, sigma_t, sigma_1 [Pa]
+    double crackInitiation = 0.0; //!< sigma_ci (triaxial: of q) [Pa]; NaN
+                                  //!  without a break before the peak
+    double confiningStress = 0.0; //!< sigma_3 (triaxial) [Pa]
+    double deviatorStrength = 0.0;//!< peak q = sigma_1 - sigma_3 (triaxial)
+    std::uint64_t confineSteps = 0;   //!< phase 1b steps (triaxial)
+    bool confineConverged = true;     //!< walls at sigma_3 before loading
     double peakForce = 0.0;       //!< [N]
     double peakStrain = 0.0;      //!< axial strain at the peak [-]
     double youngModulus = 0.0;    //!< [Pa]; NaN if too few fit rows
@@ -198,7 +224,38 @@ LabTestResult brazilian
     const LabTestLog& log = LabTestLog()
 );
 
-//- One of the three by type
+//- Triaxial compression at p.confiningStress (the header's procedure); the
+//  sample needs its box walls
+LabTestResult triaxialCompression
+(
+    const World& sample, const LabTestParameters& p,
+    const LabTestLog& log = LabTestLog()
+);
+
+//- Strength envelopes through (sigma_3, sigma_1) peaks [Pa]:
+//  Mohr-Coulomb, the least-squares line sigma_1 = a + b sigma_3 with
+//  b = (1 + sin phi)/(1 - sin phi), a = 2 c cos phi/(1 - sin phi);
+//  Hoek-Brown for intact rock (s = 1, a = 1/2), sigma_1 = sigma_3 +
+//  sigma_ci sqrt(m_i sigma_3/sigma_ci + 1), as the least-squares line
+//  (sigma_1 - sigma_3)^2 = sigma_ci^2 + m_i sigma_ci sigma_3. NaN where
+//  fewer than 2 distinct confinements are given or the fit has no meaning
+//  (b <= 1, a negative intercept).
+struct StrengthEnvelope
+{
+    double cohesion = 0.0;        //!< c [Pa]
+    double frictionAngle = 0.0;   //!< phi [rad]
+    double r2MohrCoulomb = 0.0;   //!< R^2 of the line
+    double sigmaCi = 0.0;         //!< Hoek-Brown sigma_ci [Pa]
+    double mi = 0.0;              //!< Hoek-Brown m_i [-]
+    double r2HoekBrown = 0.0;     //!< R^2 of its line
+};
+
+StrengthEnvelope fitStrengthEnvelope
+(
+    const std::vector<double>& sigma3, const std::vector<double>& sigma1
+);
+
+//- One of the four by type
 LabTestResult runLabTest
 (
     LabTestType test, const World& sample, const LabTestParameters& p,
