@@ -332,6 +332,20 @@ int main(int argc, char *argv[])
 
     dem::GenesisParameters base = bpm::readGenesisParameters(demProperties);
 
+    if
+    (
+        base.bond.model == dem::BondParameters::Model::flatJoint
+     && calib.knob == bpm::ratioKnob::momentFactor
+    )
+    {
+        FatalIOErrorInFunction(calib)
+            << "Entry 'ratioKnob' momentFactor in " << calib.objectPath()
+            << ": the bonds of " << demProperties.objectPath() << " are flat"
+            << " joints (bond { model flatJoint; }), which have no moment"
+            << " factor; expected cohesionRatio, strengthCoV or none" << nl
+            << exit(FatalIOError);
+    }
+
     startValues s0;
     s0.Ec = calib.start("contactModulus", base.contact.modulus);
     s0.Eb = calib.start("bondModulus", base.bond.modulus);
