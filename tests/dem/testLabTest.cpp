@@ -69,6 +69,17 @@ World cubicLattice(int nx, int ny, int nz, double R)
     return w;
 }
 
+//- E of the column of N bonded spheres of cubicLattice between platens:
+//  N - 1 bonded contacts of stiffness k = kn + kn_b A in series with two
+//  wall contacts kw = 2 R Ec, one column per (2R)^2, L0 = 2 R N
+double latticeModulus(int N, double R)
+{
+    const double Ec = 1e8, Eb = 1e8;    // contactModel(), bondModel()
+    const double k = 2*R*Ec + Eb/(2*R)*pi*R*R;
+    const double kw = 2*R*Ec;
+    return N/(2*R*((N - 1)/k + 2/kw));
+}
+
 //- A random bonded sample of ~330 particles by dem::generateSample (radii
 //  in [0.5, 1] mm, installed unbonded at 0.1 MPa, friction 0.5), bonded
 //  where the gap <= 0.05 mm, with every bond given sigma_c and c
@@ -169,10 +180,7 @@ TEST_CASE("lab test: uniaxial E and nu of a bonded cubic lattice",
     const double R = 0.5e-3;
     const int N = 8;
     const World sample = cubicLattice(3, 3, N, R);
-    const double Ec = 1e8, Eb = 1e8;
-    const double k = 2*R*Ec + Eb/(2*R)*pi*R*R;
-    const double kw = 2*R*Ec;
-    const double E = N/(2*R*((N - 1)/k + 2/kw));
+    const double E = latticeModulus(N, R);
 
     LabTestParameters p;
     p.strainRate = 0.2;
@@ -490,10 +498,7 @@ TEST_CASE("lab test: triaxial E of a bonded cubic lattice under sigma_3 is "
     const double R = 0.5e-3;
     const int N = 8;
     const World sample = cubicLattice(3, 3, N, R);
-    const double Ec = 1e8, Eb = 1e8;
-    const double k = 2*R*Ec + Eb/(2*R)*pi*R*R;
-    const double kw = 2*R*Ec;
-    const double E = N/(2*R*((N - 1)/k + 2/kw));
+    const double E = latticeModulus(N, R);
 
     LabTestParameters p;
     p.strainRate = 0.2;

@@ -103,14 +103,7 @@ void BondStore::insert
     rows_.insert(rows_.end(), made.begin(), made.end());
     faces_.insert(faces_.end(), faces.begin(), faces.end());
     elements_.insert(elements_.end(), elements.begin(), elements.end());
-    std::vector<std::size_t> order(rows_.size());
-    std::iota(order.begin(), order.end(), std::size_t(0));
-    std::stable_sort
-    (
-        order.begin(), order.end(),
-        [&](std::size_t a, std::size_t b) { return byPair(rows_[a], rows_[b]); }
-    );
-    permute(order);
+    sortWithFaces();
     nIntact_ += made.size();
 }
 
@@ -196,8 +189,15 @@ void BondStore::keepRows(Keep&& keep)
 }
 
 
-void BondStore::permute(const std::vector<std::size_t>& order)
+void BondStore::sortWithFaces()
 {
+    std::vector<std::size_t> order(rows_.size());
+    std::iota(order.begin(), order.end(), std::size_t(0));
+    std::stable_sort
+    (
+        order.begin(), order.end(),
+        [&](std::size_t a, std::size_t b) { return byPair(rows_[a], rows_[b]); }
+    );
     const std::size_t ne = std::size_t(nElements_);
     std::vector<models::Bond> rows(order.size());
     std::vector<models::FlatJointFace> faces(order.size());
@@ -273,14 +273,7 @@ void BondStore::renumber(const std::vector<std::int32_t>& newIndex)
         std::sort(rows_.begin(), rows_.end(), byPair);
         return;
     }
-    std::vector<std::size_t> order(rows_.size());
-    std::iota(order.begin(), order.end(), std::size_t(0));
-    std::stable_sort
-    (
-        order.begin(), order.end(),
-        [&](std::size_t a, std::size_t b) { return byPair(rows_[a], rows_[b]); }
-    );
-    permute(order);
+    sortWithFaces();
 }
 
 

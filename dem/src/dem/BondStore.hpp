@@ -142,8 +142,8 @@ private:
     template<class Keep>
     void keepRows(Keep&& keep);
 
-    //- Put the rows (with faces) in the order order[0], order[1], ...
-    void permute(const std::vector<std::size_t>& order);
+    //- Stable sort of the rows by (i, j), faces and elements with them
+    void sortWithFaces();
 
     std::vector<models::Bond> rows_;
     std::size_t nIntact_ = 0;

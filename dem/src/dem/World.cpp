@@ -1079,27 +1079,6 @@ void World::restore(WorldState&& s)
         inRange(c.p, np, "wall-pair particle");
         inRange(c.wall, s.walls.size(), "wall-pair wall");
     }
-    {
-        const bool flat = s.bond.model == BondParameters::Model::flatJoint;
-        const std::size_t ne = flat
-          ? std::size_t(std::max(0, s.bond.flatJoint.radialElements))
-           *std::size_t(std::max(0, s.bond.flatJoint.angularElements))
-          : 0;
-        if
-        (
-            s.faces.size() != (flat ? s.bonds.size() : 0)
-         || s.elements.size() != s.faces.size()*ne
-        )
-        {
-            fail
-            (
-                std::to_string(s.faces.size()) + " flat-joint faces and "
-              + std::to_string(s.elements.size()) + " elements for "
-              + std::to_string(s.bonds.size()) + " bonds of "
-              + std::to_string(ne) + " elements"
-            );
-        }
-    }
 
     // A fresh world checks the parameters; nothing here changes on a throw
     World n(s.contact, s.bond, s.integration);
@@ -1107,11 +1086,19 @@ void World::restore(WorldState&& s)
     n.p_ = std::move(s.particles);
     n.x0_ = std::move(s.rebuildPositions);
     n.pairs_.assign(std::move(s.pairs), std::move(s.rolling));
-    n.bonds_.assign
-    (
-        std::move(s.bonds), s.counters.nBonds, std::move(s.faces),
-        std::move(s.elements)
-    );
+    try
+    {
+        // checks the faces and elements against the rows
+        n.bonds_.assign
+        (
+            std::move(s.bonds), s.counters.nBonds, std::move(s.faces),
+            std::move(s.elements)
+        );
+    }
+    catch (const std::invalid_argument& e)
+    {
+        fail(e.what());
+    }
     n.walls_ = std::move(s.walls);
     n.wallPoint0_ = std::move(s.rebuildWallPoints);
     n.wallPairs_ = std::move(s.wallPairs);
