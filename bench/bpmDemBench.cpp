@@ -13,9 +13,20 @@
 //   granular no bonds, no damping, random velocities so that the Verlet list
 //            is rebuilt every few tens of steps.
 // The last line is `particle-steps/s: <value>`.
+//
+// -parallel (built with MPI: mpirun -np P bpmDemBench -parallel ...): the
+// same sample decomposed over the P ranks (dem::World::decompose, P boxes
+// along x, or -cells NXxNYxNZ); the figures are the whole run's, summed
+// over the ranks (particle-steps/s: all particles' steps over the slowest
+// rank's time), with the communication share (exchanges and reductions,
+// waiting included) and the ghosts per rank.
 #include "dem/procedures/Packing.hpp"
 #include "dem/World.hpp"
+#ifdef BPMFOAM_MPI
+#include "dem/parallel/MpiCommunicator.hpp"
+#endif
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -30,7 +41,8 @@ void usage()
     (
         stderr,
         "Usage: bpmDemBench -case bonded|flatJoint|granular -n N -ratio R"
-        " -steps S [-seed K] [-skin S] [-elements NrxNa]\n"
+        " -steps S [-seed K] [-skin S] [-elements NrxNa]"
+        " [-parallel [-cells NXxNYxNZ]]\n"
     );
     std::exit(1);
 }
@@ -38,6 +50,28 @@ void usage()
 
 int main(int argc, char** argv)
 {
+    bool parallel = false;
+    std::array<int, 3> cells{0, 0, 0};
+    for (int a = 1; a < argc; ++a)
+    {
+        parallel = parallel || std::string(argv[a]) == "-parallel";
+    }
+#ifdef BPMFOAM_MPI
+    std::shared_ptr<dem::MpiCommunicator> comm;
+    if (parallel)
+    {
+        MPI_Init(&argc, &argv);
+        comm = std::make_shared<dem::MpiCommunicator>();
+    }
+    const bool master = !comm || comm->rank() == 0;
+#else
+    if (parallel)
+    {
+        std::fprintf(stderr, "bpmDemBench: -parallel needs a build with MPI\n");
+        return 1;
+    }
+    const bool master = true;
+#endif
     std::string mode = "bonded";
     std::size_t n = 20000;
     double ratio = 2.0;
@@ -49,6 +83,7 @@ int main(int argc, char** argv)
     {
         const std::string k = argv[a];
         if (k == "-help" || k == "--help") { usage(); }
+        if (k == "-parallel") { continue; }
         if (a + 1 >= argc) { usage(); }
         const char* val = argv[++a];
         if (k == "-case") { mode = val; }
@@ -57,6 +92,13 @@ int main(int argc, char** argv)
         else if (k == "-steps") { steps = std::atol(val); }
         else if (k == "-seed") { seed = std::strtoul(val, nullptr, 10); }
         else if (k == "-skin") { skinFactor = std::atof(val); }
+        else if (k == "-cells")
+        {
+            if (std::sscanf(val, "%dx%dx%d", &cells[0], &cells[1], &cells[2]) != 3)
+            {
+                usage();
+            }
+        }
         else if (k == "-elements")
         {
             if (std::sscanf(val, "%dx%d", &nRadial, &nAngular) != 2)
@@ -140,39 +182,96 @@ int main(int argc, char** argv)
             world.setVelocity(std::int32_t(i), {vx, vy, vz});
         }
     }
+#ifdef BPMFOAM_MPI
+    if (comm)
+    {
+        if (cells[0] == 0)
+        {
+            cells = {comm->size(), 1, 1};
+        }
+        world.decompose(comm, cells);
+    }
+#endif
     world.step();
 
     const double nb0 = world.statistics().neighbourSeconds;
+    const double cm0 = world.statistics().communicationSeconds;
     const auto rb0 = world.statistics().rebuilds;
     const auto t0 = std::chrono::steady_clock::now();
     world.run(std::uint64_t(steps));
-    const double t = std::chrono::duration<double>
+    double t = std::chrono::duration<double>
     (
         std::chrono::steady_clock::now() - t0
     ).count();
     const auto& st = world.statistics();
+    // Whole-run figures: sums over the ranks, the slowest rank's time
+    double sums[5] =
+    {
+        double(world.nBonds()), double(world.nContacts()),
+        double(world.pairs().size()), double(st.bytes),
+        double(world.particles().size() - world.nOwned())
+    };
+    double shares[2] =
+    {
+        (st.neighbourSeconds - nb0)/t, (st.communicationSeconds - cm0)/t
+    };
+    int nRanks = 1;
+#ifdef BPMFOAM_MPI
+    if (comm)
+    {
+        comm->sum(sums, 5);
+        comm->sum(shares, 2);
+        comm->max(&t, 1);
+        nRanks = comm->size();
+        shares[0] /= nRanks;
+        shares[1] /= nRanks;
+    }
+#endif
+    if (!master)
+    {
+#ifdef BPMFOAM_MPI
+        comm.reset();
+        MPI_Finalize();
+#endif
+        return 0;
+    }
 
     std::printf("case:                  %s\n", mode.c_str());
     if (flat)
     {
         std::printf("face elements:         %d x %d\n", nRadial, nAngular);
     }
-    std::printf("particles:             %zu\n", world.particles().size());
+    if (nRanks > 1)
+    {
+        std::printf("ranks:                 %d (%d x %d x %d boxes)\n",
+            nRanks, cells[0], cells[1], cells[2]);
+        std::printf("ghosts per rank:       %.0f\n", sums[4]/nRanks);
+    }
+    std::printf("particles:             %zu\n", n);
     std::printf("radius ratio:          %g\n", ratio);
     std::printf("porosity:              %.3f\n", pk.porosity);
-    std::printf("bonds:                 %zu (%.2f per particle)\n",
-        world.nBonds(), 2.0*double(world.nBonds())/double(n));
-    std::printf("contacts:              %zu\n", world.nContacts());
-    std::printf("pairs in Verlet list:  %zu\n", world.pairs().size());
+    std::printf("bonds:                 %.0f (%.2f per particle)\n",
+        sums[0], 2.0*sums[0]/double(n));
+    std::printf("contacts:              %.0f\n", sums[1]);
+    std::printf("pairs in Verlet list:  %.0f\n", sums[2]);
     std::printf("time step:             %.4g s\n", world.timeStep());
     std::printf("generation time:       %.2f s\n", tGen);
     std::printf("steps timed:           %ld in %.3f s\n", steps, t);
     std::printf("list rebuilds:         %llu\n",
         static_cast<unsigned long long>(st.rebuilds - rb0));
-    std::printf("memory per particle:   %.0f bytes\n",
-        double(st.bytes)/double(n));
-    std::printf("neighbour-list share:  %.1f %%\n",
-        100.0*(st.neighbourSeconds - nb0)/t);
+    std::printf("memory per particle:   %.0f bytes\n", sums[3]/double(n));
+    std::printf("neighbour-list share:  %.1f %%\n", 100.0*shares[0]);
+    if (nRanks > 1)
+    {
+        std::printf("communication share:   %.1f %%\n", 100.0*shares[1]);
+    }
     std::printf("particle-steps/s: %.4g\n", double(n)*double(steps)/t);
+#ifdef BPMFOAM_MPI
+    if (comm)
+    {
+        comm.reset();
+        MPI_Finalize();
+    }
+#endif
     return 0;
 }

@@ -16,6 +16,7 @@ option(BPMFOAM_TESTS "Build the Catch2 tests" ON)
 
 add_library(dem SHARED
     src/dem/World.cpp
+    src/dem/WorldDecomposition.cpp
     src/dem/BondStore.cpp
     src/dem/PairList.cpp
     src/dem/kernels/Integration.cpp
@@ -46,6 +47,19 @@ add_executable(bpmDemBench ${CMAKE_CURRENT_SOURCE_DIR}/../bench/bpmDemBench.cpp)
 target_link_libraries(bpmDemBench PRIVATE dem)
 set_target_properties(bpmDemBench PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# demmpi: dem::MpiCommunicator, the MPI transport of a decomposed World
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+    add_library(demmpi SHARED src/dem/parallel/MpiCommunicator.cpp)
+    target_link_libraries(demmpi PUBLIC dem MPI::MPI_CXX)
+    target_compile_options(demmpi PRIVATE -Wall -Wextra -Wno-unused-parameter)
+    set_target_properties(demmpi PROPERTIES
+        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+    install(TARGETS demmpi LIBRARY DESTINATION lib)
+    target_link_libraries(bpmDemBench PRIVATE demmpi)
+    target_compile_definitions(bpmDemBench PRIVATE BPMFOAM_MPI=1)
+endif()
 
 install(TARGETS dem LIBRARY DESTINATION lib)
 install(TARGETS bpmDemBench RUNTIME DESTINATION bin)

@@ -33,3 +33,18 @@ add_test(NAME demPhysics COMMAND demTests "[physics]")
 # parallel-plate flow test (tests/cases/parallelPlate)
 add_executable(latticeCrackSample latticeCrackSample.cpp)
 target_link_libraries(latticeCrackSample PRIVATE dem)
+
+# The decomposed DEM against the serial one, on 1, 2 and 3 ranks
+if(TARGET demmpi)
+    add_executable(demMpiTests mpi/main.cpp mpi/testDecomposition.cpp)
+    target_include_directories(demMpiTests PRIVATE ${CATCH2_INCLUDE_DIR})
+    target_link_libraries(demMpiTests PRIVATE demmpi)
+    foreach(np 1 2 3)
+        add_test(NAME demMpi${np}
+            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np}
+                    --oversubscribe $<TARGET_FILE:demMpiTests> "[mpi]")
+        set_tests_properties(demMpi${np} PROPERTIES
+            ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+            PROCESSORS ${np})
+    endforeach()
+endif()

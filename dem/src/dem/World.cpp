@@ -22,6 +22,19 @@ namespace
 {
 constexpr double pi = 3.14159265358979323846;
 
+//- A decomposed World changes only by stepping and the named mutators
+void refuseDecomposed(bool decomposed, const char* what)
+{
+    if (decomposed)
+    {
+        throw std::logic_error
+        (
+            std::string("dem::World::") + what + ": not on a decomposed world"
+            " (build, bond and cut the whole sample, then decompose)"
+        );
+    }
+}
+
 
 
 //- Spread the low 21 bits of v to every third bit (Morton code)
@@ -131,6 +144,7 @@ std::int32_t World::addParticle
     std::uint8_t fixity
 )
 {
+    refuseDecomposed(bool(comm_), "addParticle");
     if (!(radius > 0) || !(density > 0))
     {
         throw std::invalid_argument("dem::World::addParticle: radius and density must be > 0");
@@ -272,6 +286,7 @@ void World::addSymmetryPlane(const SymmetryPlane& plane)
 
 std::size_t World::bondContacts()
 {
+    refuseDecomposed(bool(comm_), "bondContacts");
     if (!valid_)
     {
         initialise();
@@ -356,6 +371,7 @@ std::size_t World::bondContacts()
 
 bool World::addBond(std::int32_t i, std::int32_t j)
 {
+    refuseDecomposed(bool(comm_), "addBond");
     if (i == j)
     {
         return false;
@@ -528,6 +544,7 @@ void World::deleteBond(std::size_t b)
 
 std::size_t World::removeParticles(const std::vector<std::int32_t>& indices)
 {
+    refuseDecomposed(bool(comm_), "removeParticles");
     radiusRangeValid_ = false;
     const std::size_t n = p_.size();
     std::vector<std::int32_t> newIndex(n, 0);
@@ -595,6 +612,7 @@ std::size_t World::removeParticles(const std::vector<std::int32_t>& indices)
 
 void World::clearLoading()
 {
+    refuseDecomposed(bool(comm_), "clearLoading");
     walls_.clear();
     wallPairs_.clear();
     wallPoint0_.clear();
@@ -644,31 +662,7 @@ void World::reorder()
         sorted_ = true;
         return;
     }
-    Vec3 lo = p_.x[0];
-    double rSum = 0.0;
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        lo.x = std::min(lo.x, p_.x[i].x);
-        lo.y = std::min(lo.y, p_.x[i].y);
-        lo.z = std::min(lo.z, p_.x[i].z);
-        rSum += p_.radius[i];
-    }
-    const double ih = 1.0/(2.0*rSum/double(n));
-    std::vector<std::uint64_t> code(n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const Vec3 c = (p_.x[i] - lo)*ih;
-        code[i] = spreadBits(std::uint64_t(c.x))
-                | spreadBits(std::uint64_t(c.y)) << 1
-                | spreadBits(std::uint64_t(c.z)) << 2;
-    }
-    std::vector<std::int32_t> order(n);
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort
-    (
-        order.begin(), order.end(),
-        [&](std::int32_t a, std::int32_t b) { return code[a] < code[b]; }
-    );
+    const std::vector<std::int32_t> order = mortonOrder(n);
     std::vector<std::int32_t> newIndex(n);
     for (std::size_t k = 0; k < n; ++k)
     {
@@ -700,12 +694,46 @@ void World::reorder()
 }
 
 
+std::vector<std::int32_t> World::mortonOrder(std::size_t n) const
+{
+    std::vector<std::int32_t> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    if (n == 0)
+    {
+        return order;
+    }
+    Vec3 lo = p_.x[0];
+    double rSum = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        lo.x = std::min(lo.x, p_.x[i].x);
+        lo.y = std::min(lo.y, p_.x[i].y);
+        lo.z = std::min(lo.z, p_.x[i].z);
+        rSum += p_.radius[i];
+    }
+    const double ih = 1.0/(2.0*rSum/double(n));
+    std::vector<std::uint64_t> code(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Vec3 c = (p_.x[i] - lo)*ih;
+        code[i] = spreadBits(std::uint64_t(c.x))
+                | spreadBits(std::uint64_t(c.y)) << 1
+                | spreadBits(std::uint64_t(c.z)) << 2;
+    }
+    std::stable_sort
+    (
+        order.begin(), order.end(),
+        [&](std::int32_t a, std::int32_t b) { return code[a] < code[b]; }
+    );
+    return order;
+}
+
+
 void World::rebuild()
 {
     const auto t0 = std::chrono::steady_clock::now();
-    const std::size_t n = p_.size();
-
-    for (std::size_t i = 0; i < n; ++i)
+    std::size_t bad = std::size_t(-1);
+    for (std::size_t i = 0; i < nOwned(); ++i)
     {
         if
         (
@@ -713,6 +741,22 @@ void World::rebuild()
          || !std::isfinite(p_.x[i].z) || !std::isfinite(norm2(p_.v[i]))
         )
         {
+            bad = i;
+            break;
+        }
+    }
+    if (anyRank(bad != std::size_t(-1)))
+    {
+        if (bad == std::size_t(-1))
+        {
+            throw std::runtime_error
+            (
+                "dem::World: a particle of another rank has a non-finite"
+                " position or velocity at t = " + std::to_string(time_) + " s"
+            );
+        }
+        {
+            const std::size_t i = bad;
             throw std::runtime_error
             (
                 "dem::World: particle id " + std::to_string(p_.id[i])
@@ -724,7 +768,11 @@ void World::rebuild()
     }
 
     bonds_.compact();
-    if
+    if (comm_)
+    {
+        redistribute(false);
+    }
+    else if
     (
         !sorted_
      || (integration_.sortInterval > 0 && stats_.rebuilds > 0
@@ -733,15 +781,43 @@ void World::rebuild()
     {
         reorder();
     }
+    const std::size_t n = p_.size();
 
-    double rMin = n ? p_.radius[0] : 1.0;
+    double rMin = n ? p_.radius[0] : std::numeric_limits<double>::max();
     for (std::size_t i = 0; i < n; ++i)
     {
         rMin = std::min(rMin, p_.radius[i]);
     }
+    if (comm_)
+    {
+        comm_->min(&rMin, 1);
+    }
+    if (rMin == std::numeric_limits<double>::max())
+    {
+        rMin = 1.0;
+    }
     skin_ = integration_.skin > 0 ? integration_.skin : 0.5*rMin;
 
     search_.build(p_.x, p_.radius, skin_, keys_);
+    if (comm_)
+    {
+        // The pairs this rank computes: those whose lower-id particle is
+        // its own (a ghost-ghost pair is another rank's)
+        keys_.erase
+        (
+            std::remove_if
+            (
+                keys_.begin(), keys_.end(),
+                [this](std::uint64_t key)
+                {
+                    const auto i = std::size_t(key >> 32);
+                    const auto j = std::size_t(key & 0xffffffffULL);
+                    return (p_.id[i] < p_.id[j] ? i : j) >= nOwned_;
+                }
+            ),
+            keys_.end()
+        );
+    }
 
     // Merge: candidates U bonded pairs, carrying shear history over
     pairs_.merge(keys_, bonds_.rows(), contact_.rollingFriction > 0);
@@ -750,7 +826,7 @@ void World::rebuild()
     std::vector<WallPair> wp;
     wp.reserve(wallPairs_.size() + 16);
     std::size_t ow = 0;
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = 0; i < nOwned(); ++i)
     {
         for (std::size_t k = 0; k < walls_.size(); ++k)
         {
@@ -818,11 +894,33 @@ void World::rebuild()
 
 void World::computeTimeStep()
 {
+    if (!comm_)
+    {
+        dt_ = kernels::timeStep
+        (
+            p_, contactStiffness(), pairs_.rows(), bonds_.rows(), wallPairs_,
+            contact_,
+            integration_, nScaled_
+        );
+        return;
+    }
+    kernels::TimeStepDecomposition d;
+    d.nOwned = nOwned_;
+    d.addGhostStiffness = [this](std::vector<double>& kt, std::vector<double>& kr)
+    {
+        addGhostValues(kt);
+        addGhostValues(kr);
+    };
+    d.reduce = [this](double& dtMin, double& dtMax)
+    {
+        comm_->min(&dtMin, 1);
+        comm_->max(&dtMax, 1);
+    };
     dt_ = kernels::timeStep
     (
         p_, contactStiffness(), pairs_.rows(), bonds_.rows(), wallPairs_,
         contact_,
-        integration_, nScaled_
+        integration_, nScaled_, &d
     );
 }
 
@@ -838,6 +936,10 @@ void World::computeForces(double dt)
         contact_,
         bond_.momentFactor, dt, time_, eventPressure_, breaks_
     );
+    if (comm_)
+    {
+        addGhostForces();
+    }
 }
 
 
@@ -848,6 +950,36 @@ void World::computeForces(double dt)
 void World::wallForces(double dt)
 {
     kernels::wallForces(p_, walls_, wallPairs_, contactStiffness(), dt);
+    if (comm_ && !walls_.empty())
+    {
+        // Each rank has its own particles' contacts: the walls' totals
+        std::vector<double> sums;
+        sums.reserve(5*walls_.size());
+        for (const Wall& W : walls_)
+        {
+            sums.insert
+            (
+                sums.end(),
+                {W.force.x, W.force.y, W.force.z, W.normalForce, W.stiffness}
+            );
+        }
+        {
+            const auto t0 = std::chrono::steady_clock::now();
+            comm_->sum(sums.data(), sums.size());
+            stats_.communicationSeconds += std::chrono::duration<double>
+            (
+                std::chrono::steady_clock::now() - t0
+            ).count();
+        }
+        for (std::size_t k = 0; k < walls_.size(); ++k)
+        {
+            Wall& W = walls_[k];
+            W.force = Vec3{sums[5*k], sums[5*k + 1], sums[5*k + 2]};
+            W.normalForce = sums[5*k + 3];
+            W.stiffness = sums[5*k + 4];
+            W.stress = W.normalForce/kernels::wallArea(walls_, W);
+        }
+    }
 }
 
 
@@ -861,7 +993,8 @@ void World::integrate(double dt)
 {
     maxDisplacement2_ = kernels::integrate
     (
-        p_, integration_, symmetryPlanes_, x0_, dt, maxDisplacement2_
+        p_, integration_, symmetryPlanes_, x0_, dt, maxDisplacement2_,
+        nOwned()
     );
     wallDisplacement_ =
         kernels::moveWalls(walls_, wallPoint0_, dt, wallDisplacement_);
@@ -873,17 +1006,23 @@ void World::step()
     // PFC's cycle: law of motion with the forces of the last evaluation, then
     // neighbours and force-displacement at the new positions, so that every
     // incremental displacement (v dt) is the one the positions just made.
-    if (!valid_)
+    if (comm_ ? anyRank(!valid_) : !valid_)
     {
         initialise();
     }
     const double dt = dt_;
     integrate(dt);
     time_ += dt;
+    if (comm_)
+    {
+        updateGhosts();
+    }
     // Written so that a NaN displacement also triggers the rebuild, whose
     // finiteness check then stops the run
     const double dMax = std::sqrt(maxDisplacement2_);
-    if (!(2.0*dMax < skin_) || !(dMax + wallDisplacement_ < skin_))
+    const bool moved =
+        !(2.0*dMax < skin_) || !(dMax + wallDisplacement_ < skin_);
+    if (comm_ ? anyRank(moved) : moved)
     {
         rebuild();
     }
@@ -921,7 +1060,7 @@ std::size_t World::nContacts() const
 double World::kineticEnergy() const
 {
     double e = 0.0;
-    for (std::size_t i = 0; i < p_.size(); ++i)
+    for (std::size_t i = 0; i < nOwned(); ++i)
     {
         e += 0.5*p_.mass[i]*norm2(p_.v[i])
            + 0.2*p_.mass[i]*p_.radius[i]*p_.radius[i]*norm2(p_.w[i]);
@@ -1001,6 +1140,7 @@ StepCounters World::counters() const
 
 WorldState World::state() const
 {
+    refuseDecomposed(bool(comm_), "state");
     WorldState s;
     s.contact = contact_;
     s.bond = bond_;
@@ -1025,6 +1165,7 @@ WorldState World::state() const
 
 void World::restore(WorldState&& s)
 {
+    refuseDecomposed(bool(comm_), "restore");
     const auto fail = [](const std::string& what)
     {
         throw std::invalid_argument("dem::World::restore: " + what);

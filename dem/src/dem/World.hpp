@@ -27,9 +27,12 @@
 #include "dem/models/ContactStiffness.hpp"
 #include "dem/models/ParallelBond.hpp"
 #include "dem/neighbour/NeighbourSearch.hpp"
+#include "dem/parallel/Communicator.hpp"
+#include "dem/parallel/Decomposition.hpp"
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -42,6 +45,9 @@ struct WorldStatistics
     std::uint64_t steps = 0;
     std::uint64_t rebuilds = 0;
     double neighbourSeconds = 0.0;
+    //- Decomposed: time in the step's exchanges and reductions (waiting
+    //  for the other ranks included); migration is neighbour time
+    double communicationSeconds = 0.0;
     std::size_t bytes = 0;
 };
 
@@ -197,6 +203,51 @@ public:
     void step();
     void run(std::uint64_t nSteps);
 
+    // ---- domain decomposition (parallel/, doc/libdem.md) --------------------
+
+    //- Decompose over the ranks of comm into a grid of cells[0] x cells[1]
+    //  x cells[2] boxes (as many as ranks) over the particles' bounding
+    //  box. Collective: every rank calls it with the same whole world (the
+    //  same particles, bonds and history), e.g. read from one state file.
+    //  Each rank then keeps the particles in its box (its own: indices
+    //  0..nOwned()-1) and ghosts, copies of the others' particles within
+    //  the ghost shell of its box (indices nOwned()..), renewed at every
+    //  neighbour rebuild, and the pairs and bonds whose lower-id particle
+    //  is its own, with their history; a particle that changes box moves
+    //  at the next rebuild with those pairs and bonds. A step is then
+    //  collective. shell: the ghost shell's width [m]; 0: 2 rMax + skin +
+    //  the bond's gap tolerance. Throws std::invalid_argument when the
+    //  cells are not as many as the ranks or a box is thinner than the
+    //  shell.
+    void decompose
+    (
+        std::shared_ptr<Communicator> comm,
+        const std::array<int, 3>& cells,
+        double shell = 0.0
+    );
+    //- The same over given boxes (d.cells: as many as ranks)
+    void decompose
+    (
+        std::shared_ptr<Communicator> comm,
+        const Decomposition& d,
+        double shell = 0.0
+    );
+
+    bool decomposed() const { return bool(comm_); }
+    const Decomposition& decomposition() const { return decomposition_; }
+    //- This rank's own particles (all when not decomposed)
+    std::size_t nOwned() const { return comm_ ? nOwned_ : p_.size(); }
+    double ghostShell() const { return shell_; }
+
+    //- Collective: every rank's own particles, sorted by id, on every rank
+    Particles gatherParticles() const;
+    //- Collective: every rank's break events on every rank, sorted by
+    //  (time, idA, idB, element): within one step the order is not the
+    //  serial run's
+    std::vector<BreakEvent> gatherBreaks() const;
+    //- Collective: intact bonds on all ranks
+    std::size_t nBondsTotal() const;
+
     //- Pressure recorded with break events from now on [Pa]
     void setEventPressure(double p) { eventPressure_ = p; }
 
@@ -290,6 +341,23 @@ private:
     void updateWallMotion();
     void integrate(double dt);
 
+    // Decomposition (WorldDecomposition.cpp)
+    //- Migrate the particles that left this rank's box (from a replicated
+    //  world: drop the others'), with the pairs and bonds they own; renew
+    //  the ghosts; remap every list to the new indices
+    void redistribute(bool replicated);
+    //- Ghosts' x, v, w from their owners
+    void updateGhosts();
+    //- Ghosts' force and moment added to their owners'
+    void addGhostForces();
+    //- Each ghost's value added to its owner's
+    void addGhostValues(std::vector<double>& a);
+    void addGhostValues(std::vector<Vec3>& a);
+    //- Any rank true
+    bool anyRank(bool flag) const;
+    //- Stable Morton order of the first n particles
+    std::vector<std::int32_t> mortonOrder(std::size_t n) const;
+
     ContactParameters contact_;
     BondParameters bond_;
     IntegrationParameters integration_;
@@ -322,6 +390,15 @@ private:
     double radiusMin_ = 0.0, radiusMax_ = 0.0;
     bool radiusRangeValid_ = false;
     mutable WorldStatistics stats_;
+
+    // Decomposition: none while comm_ is null
+    std::shared_ptr<Communicator> comm_;
+    Decomposition decomposition_;
+    double shell_ = 0.0;
+    std::size_t nOwned_ = 0;
+    std::vector<std::vector<std::int32_t>> ghostSend_;  // per rank: own sent
+    std::vector<std::size_t> ghostBegin_;   // ghosts from rank r: [r, r+1)
+    std::vector<std::vector<char>> sendBuffers_, recvBuffers_;
 };
 
 } // namespace dem

@@ -22,10 +22,11 @@ double integrate
     const std::vector<SymmetryPlane>& planes,
     const std::vector<Vec3>& rebuildPositions,
     double dt,
-    double maxDisplacement2
+    double maxDisplacement2,
+    std::size_t nParticles
 )
 {
-    const std::size_t n = p.size();
+    const std::size_t n = std::min(p.size(), nParticles);
     const double alpha = integration.damping;
     const Vec3 g = integration.gravity;
     const bool damp = alpha > 0.0;

@@ -20,9 +20,10 @@ namespace dem
 namespace kernels
 {
 
-//- One step of every particle. Returns the largest squared displacement
-//  from rebuildPositions (at the last neighbour rebuild), starting from
-//  maxDisplacement2; NaN when a position is not finite.
+//- One step of the first nParticles particles (all by default; a
+//  decomposed World's own, not its ghosts). Returns the largest squared
+//  displacement from rebuildPositions (at the last neighbour rebuild),
+//  starting from maxDisplacement2; NaN when a position is not finite.
 double integrate
 (
     Particles& p,
@@ -30,7 +31,8 @@ double integrate
     const std::vector<SymmetryPlane>& planes,
     const std::vector<Vec3>& rebuildPositions,
     double dt,
-    double maxDisplacement2
+    double maxDisplacement2,
+    std::size_t nParticles = std::size_t(-1)
 );
 
 //- Move the walls that move by dt at their velocities. Returns the largest

@@ -18,7 +18,8 @@ double timeStep
     const std::vector<WallPair>& wallPairs,
     const ContactParameters& contact,
     const IntegrationParameters& integration,
-    std::size_t& nScaled
+    std::size_t& nScaled,
+    const TimeStepDecomposition* decomposition
 )
 {
     const bool scaling = integration.densityScaling;
@@ -26,8 +27,9 @@ double timeStep
     {
         return integration.timeStep;
     }
-    const std::size_t n = p.size();
-    std::vector<double> kt(n, 0.0), kr(n, 0.0);
+    const std::size_t nAll = p.size();
+    const std::size_t n = decomposition ? decomposition->nOwned : nAll;
+    std::vector<double> kt(nAll, 0.0), kr(nAll, 0.0);
     for (const Pair& c : pairs)
     {
         const double Ri = p.radius[c.i], Rj = p.radius[c.j];
@@ -61,6 +63,10 @@ double timeStep
         kt[c.p] += kn;
         kr[c.p] += ks*R*R;
     }
+    if (decomposition)
+    {
+        decomposition->addGhostStiffness(kt, kr);
+    }
     double dtMin = std::numeric_limits<double>::max();
     double dtMax = 0.0;
     for (std::size_t i = 0; i < n; ++i)
@@ -83,6 +89,10 @@ double timeStep
             dtMin = std::min(dtMin, t);
             dtMax = std::max(dtMax, t);
         }
+    }
+    if (decomposition)
+    {
+        decomposition->reduce(dtMin, dtMax);
     }
     if (dtMin == std::numeric_limits<double>::max())
     {

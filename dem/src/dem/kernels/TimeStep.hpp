@@ -23,14 +23,29 @@
 #include <cstddef>
 #include <vector>
 
+#include <functional>
+
 namespace dem
 {
 namespace kernels
 {
 
+//- What a decomposed World adds to the time step: its own particles are
+//  the first nOwned; addGhostStiffness adds the stiffness sums its ghosts
+//  collected to their owners' (and may leave the ghosts' as they are);
+//  reduce takes the critical steps' minimum and maximum over the ranks
+struct TimeStepDecomposition
+{
+    std::size_t nOwned = 0;
+    std::function<void(std::vector<double>& kt, std::vector<double>& kr)>
+        addGhostStiffness;
+    std::function<void(double& dtMin, double& dtMax)> reduce;
+};
+
 //- The time step [s]; with density scaling sets invMass and invInertia.
 //  nScaled: particles whose inertia is raised (read: before, for the
-//  switch back; written: now).
+//  switch back; written: now). decomposition: a decomposed World's (the
+//  particles after nOwned are ghosts, left out of the step and scaling).
 double timeStep
 (
     Particles& p,
@@ -40,7 +55,8 @@ double timeStep
     const std::vector<WallPair>& wallPairs,
     const ContactParameters& contact,
     const IntegrationParameters& integration,
-    std::size_t& nScaled
+    std::size_t& nScaled,
+    const TimeStepDecomposition* decomposition = nullptr
 );
 
 } // namespace kernels

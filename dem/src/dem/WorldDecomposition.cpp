@@ -1,0 +1,825 @@
+// World's domain decomposition (World.hpp, decompose): migration, ghosts,
+// and the exchanges of a step. Serial Worlds never come here.
+//
+// Ownership: a particle belongs to the rank whose box holds it at the last
+// neighbour rebuild; a pair or bond (and its history) to the rank that owns
+// its lower-id particle. That rank alone evaluates it, on its own particle
+// and on the other's ghost, and the ghost's share of force and moment goes
+// back to its owner (addGhostForces). So each interaction is computed once,
+// as in a serial run, and a bond breaks on one rank only, at the step the
+// serial run breaks it (up to the order in which the forces on a particle
+// are summed).
+#include "dem/World.hpp"
+#include "dem/Permute.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+namespace dem
+{
+
+namespace
+{
+
+//- Adds the seconds of its life to a counter
+class Stopwatch
+{
+public:
+    explicit Stopwatch(double& seconds)
+    :
+        seconds_(seconds), t0_(std::chrono::steady_clock::now())
+    {}
+    ~Stopwatch()
+    {
+        seconds_ += std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - t0_
+        ).count();
+    }
+
+private:
+    double& seconds_;
+    std::chrono::steady_clock::time_point t0_;
+};
+
+template<class T>
+using ValueType = typename std::decay_t<T>::value_type;
+
+//- Append particle i's values of every per-particle array
+void packParticle(ByteWriter& w, const Particles& p, std::size_t i)
+{
+    p.forEachArray([&](const char*, const auto& a) { w.put(a[i]); });
+}
+
+void unpackParticle(ByteReader& r, Particles& p)
+{
+    p.forEachArray
+    (
+        [&](const char*, auto& a) { a.push_back(r.template get<ValueType<decltype(a)>>()); }
+    );
+}
+
+//- The rows of one message: what migrates with a particle
+struct Outgoing
+{
+    std::vector<char> particles, pairs, bonds, wallPairs;
+    std::uint64_t nParticles = 0, nPairs = 0, nBonds = 0, nWallPairs = 0;
+};
+
+} // namespace
+
+
+bool World::anyRank(bool flag) const
+{
+    if (!comm_)
+    {
+        return flag;
+    }
+    const Stopwatch clock(stats_.communicationSeconds);
+    double v = flag ? 1.0 : 0.0;
+    comm_->max(&v, 1);
+    return v > 0.0;
+}
+
+
+void World::decompose
+(
+    std::shared_ptr<Communicator> comm,
+    const std::array<int, 3>& cells,
+    double shell
+)
+{
+    // The particles' bounding box, widened by the largest radius (so that
+    // a flat layer has a width)
+    Decomposition d;
+    d.cells = cells;
+    const std::size_t n = p_.size();
+    if (n)
+    {
+        d.lo = d.hi = p_.x[0];
+        double rMax = p_.radius[0];
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const Vec3& x = p_.x[i];
+            d.lo = Vec3{std::min(d.lo.x, x.x), std::min(d.lo.y, x.y), std::min(d.lo.z, x.z)};
+            d.hi = Vec3{std::max(d.hi.x, x.x), std::max(d.hi.y, x.y), std::max(d.hi.z, x.z)};
+            rMax = std::max(rMax, p_.radius[i]);
+        }
+        d.lo -= Vec3{rMax, rMax, rMax};
+        d.hi += Vec3{rMax, rMax, rMax};
+    }
+    decompose(std::move(comm), d, shell);
+}
+
+
+void World::decompose
+(
+    std::shared_ptr<Communicator> comm,
+    const Decomposition& d,
+    double shell
+)
+{
+    if (!comm)
+    {
+        throw std::invalid_argument("dem::World::decompose: no communicator");
+    }
+    if (comm_)
+    {
+        throw std::logic_error("dem::World::decompose: already decomposed");
+    }
+    const std::array<int, 3>& cells = d.cells;
+    if
+    (
+        cells[0] < 1 || cells[1] < 1 || cells[2] < 1
+     || cells[0]*cells[1]*cells[2] != comm->size()
+    )
+    {
+        throw std::invalid_argument
+        (
+            "dem::World::decompose: " + std::to_string(cells[0]) + " x "
+          + std::to_string(cells[1]) + " x " + std::to_string(cells[2])
+          + " subdomains for " + std::to_string(comm->size()) + " ranks"
+        );
+    }
+    if (!(d.hi.x > d.lo.x) || !(d.hi.y > d.lo.y) || !(d.hi.z > d.lo.z))
+    {
+        throw std::invalid_argument("dem::World::decompose: an empty box");
+    }
+    const std::size_t n = p_.size();
+    double rMin = 1.0, rMax = 1.0;
+    if (n)
+    {
+        rMin = *std::min_element(p_.radius.begin(), p_.radius.end());
+        rMax = *std::max_element(p_.radius.begin(), p_.radius.end());
+    }
+    const double skin = integration_.skin > 0 ? integration_.skin : 0.5*rMin;
+    if (!(shell > 0))
+    {
+        shell = 2.0*rMax + skin + std::max(0.0, bond_.gapTolerance);
+    }
+    if (d.thinnest() < shell)
+    {
+        throw std::invalid_argument
+        (
+            "dem::World::decompose: a subdomain is " + std::to_string(d.thinnest())
+          + " m thin, thinner than the ghost shell " + std::to_string(shell)
+          + " m (2 rMax + skin + gapTolerance): use fewer subdomains along"
+            " that axis"
+        );
+    }
+    comm_ = std::move(comm);
+    decomposition_ = d;
+    shell_ = shell;
+    nOwned_ = n;
+    sendBuffers_.assign(std::size_t(comm_->size()), {});
+    recvBuffers_.assign(std::size_t(comm_->size()), {});
+    bonds_.compact();
+    redistribute(true);
+    valid_ = false;
+}
+
+
+void World::redistribute(bool replicated)
+{
+    const int nRanks = comm_->size(), me = comm_->rank();
+    const std::size_t nOld = p_.size();
+    const std::size_t nOwnedOld = replicated ? nOld : nOwned_;
+    const std::vector<std::int64_t> oldId = p_.id;
+    const bool rolling = !pairs_.rolling().empty();
+    const std::size_t ne = std::size_t(bonds_.nElements());
+
+    // ---- 1. where each own particle goes -----------------------------------
+    std::vector<int> dest(nOwnedOld);
+    for (std::size_t i = 0; i < nOwnedOld; ++i)
+    {
+        dest[i] = decomposition_.owner(p_.x[i]);
+    }
+    // From a replicated world, every rank has every particle: keep one's own
+    const auto stays = [&](std::size_t i) { return i < nOwnedOld && dest[i] == me; };
+    // The row (a, b) of old indices is this rank's and moves with its
+    // lower-id particle when that one leaves
+    const auto rowOwner = [&](std::int32_t a, std::int32_t b)
+    {
+        return oldId[a] < oldId[b] ? a : b;
+    };
+
+    // ---- 2. migration: particles with the rows they own --------------------
+    std::vector<Outgoing> out(static_cast<std::size_t>(nRanks));
+    if (!replicated)
+    {
+        for (std::size_t i = 0; i < nOwnedOld; ++i)
+        {
+            if (dest[i] != me)
+            {
+                Outgoing& o = out[std::size_t(dest[i])];
+                ByteWriter w(o.particles);
+                packParticle(w, p_, i);
+                ++o.nParticles;
+            }
+        }
+        const std::vector<Pair>& pr = pairs_.rows();
+        for (std::size_t q = 0; q < pr.size(); ++q)
+        {
+            const std::size_t a = std::size_t(rowOwner(pr[q].i, pr[q].j));
+            if (a < nOwnedOld && dest[a] != me)
+            {
+                Outgoing& o = out[std::size_t(dest[a])];
+                ByteWriter w(o.pairs);
+                w.put(oldId[pr[q].i]);
+                w.put(oldId[pr[q].j]);
+                w.put(pr[q].fs);
+                w.put(rolling ? pairs_.rolling()[q] : Vec3{0, 0, 0});
+                ++o.nPairs;
+            }
+        }
+        const std::vector<models::Bond>& br = bonds_.rows();
+        for (std::size_t r = 0; r < br.size(); ++r)
+        {
+            const std::size_t a = std::size_t(rowOwner(br[r].i, br[r].j));
+            if (a < nOwnedOld && dest[a] != me)
+            {
+                Outgoing& o = out[std::size_t(dest[a])];
+                ByteWriter w(o.bonds);
+                w.put(oldId[br[r].i]);
+                w.put(oldId[br[r].j]);
+                w.put(br[r]);
+                if (ne)
+                {
+                    w.put(bonds_.faces()[r]);
+                    for (std::size_t k = 0; k < ne; ++k)
+                    {
+                        w.put(bonds_.elements()[r*ne + k]);
+                    }
+                }
+                ++o.nBonds;
+            }
+        }
+        for (const WallPair& c : wallPairs_)
+        {
+            const std::size_t a = std::size_t(c.p);
+            if (a < nOwnedOld && dest[a] != me)
+            {
+                Outgoing& o = out[std::size_t(dest[a])];
+                ByteWriter w(o.wallPairs);
+                w.put(oldId[a]);
+                w.put(c.wall);
+                w.put(c.fs);
+                ++o.nWallPairs;
+            }
+        }
+    }
+    for (int r = 0; r < nRanks; ++r)
+    {
+        std::vector<char>& b = sendBuffers_[std::size_t(r)];
+        b.clear();
+        const Outgoing& o = out[std::size_t(r)];
+        ByteWriter w(b);
+        w.put(o.nParticles);
+        w.put(o.nPairs);
+        w.put(o.nBonds);
+        w.put(o.nWallPairs);
+        b.insert(b.end(), o.particles.begin(), o.particles.end());
+        b.insert(b.end(), o.pairs.begin(), o.pairs.end());
+        b.insert(b.end(), o.bonds.begin(), o.bonds.end());
+        b.insert(b.end(), o.wallPairs.begin(), o.wallPairs.end());
+    }
+    out.clear();
+    comm_->exchange(sendBuffers_, recvBuffers_);
+
+    // ---- 3. own particles: those that stay, then those that came -----------
+    {
+        std::size_t k = 0;
+        std::vector<char> keep(nOld, 0);
+        for (std::size_t i = 0; i < nOld; ++i)
+        {
+            keep[i] = stays(i);
+        }
+        p_.forEachArray
+        (
+            [&](const char*, auto& a)
+            {
+                std::size_t m = 0;
+                for (std::size_t i = 0; i < nOld; ++i)
+                {
+                    if (keep[i])
+                    {
+                        a[m++] = a[i];
+                    }
+                }
+                a.resize(m);
+                k = m;
+            }
+        );
+        nOwned_ = k;
+    }
+    struct Arrived
+    {
+        std::int64_t a, b;
+        Vec3 fs, rolling;
+    };
+    std::vector<Arrived> arrivedPairs;
+    std::vector<std::pair<std::int64_t, std::int64_t>> arrivedBondIds;
+    std::vector<models::Bond> arrivedBonds;
+    std::vector<models::FlatJointFace> arrivedFaces;
+    std::vector<models::ElementState> arrivedElements;
+    struct ArrivedWall
+    {
+        std::int64_t p;
+        std::int32_t wall;
+        Vec3 fs;
+    };
+    std::vector<ArrivedWall> arrivedWalls;
+    for (int r = 0; r < nRanks; ++r)
+    {
+        ByteReader rd(recvBuffers_[std::size_t(r)]);
+        const auto np = rd.get<std::uint64_t>();
+        const auto nq = rd.get<std::uint64_t>();
+        const auto nb = rd.get<std::uint64_t>();
+        const auto nw = rd.get<std::uint64_t>();
+        for (std::uint64_t k = 0; k < np; ++k)
+        {
+            unpackParticle(rd, p_);
+        }
+        for (std::uint64_t k = 0; k < nq; ++k)
+        {
+            Arrived c;
+            c.a = rd.get<std::int64_t>();
+            c.b = rd.get<std::int64_t>();
+            c.fs = rd.get<Vec3>();
+            c.rolling = rd.get<Vec3>();
+            arrivedPairs.push_back(c);
+        }
+        for (std::uint64_t k = 0; k < nb; ++k)
+        {
+            const auto a = rd.get<std::int64_t>();
+            const auto b = rd.get<std::int64_t>();
+            arrivedBondIds.emplace_back(a, b);
+            arrivedBonds.push_back(rd.get<models::Bond>());
+            if (ne)
+            {
+                arrivedFaces.push_back(rd.get<models::FlatJointFace>());
+                for (std::size_t e = 0; e < ne; ++e)
+                {
+                    arrivedElements.push_back(rd.get<models::ElementState>());
+                }
+            }
+        }
+        for (std::uint64_t k = 0; k < nw; ++k)
+        {
+            ArrivedWall c;
+            c.p = rd.get<std::int64_t>();
+            c.wall = rd.get<std::int32_t>();
+            c.fs = rd.get<Vec3>();
+            arrivedWalls.push_back(c);
+        }
+    }
+    nOwned_ = p_.size();
+
+    // ---- 4. Morton order of the own particles (as a serial re-sort) --------
+    if
+    (
+        !sorted_
+     || (integration_.sortInterval > 0 && stats_.rebuilds > 0
+      && stats_.rebuilds % std::uint64_t(integration_.sortInterval) == 0)
+    )
+    {
+        const std::vector<std::int32_t> order = mortonOrder(nOwned_);
+        p_.forEachArray([&](const char*, auto& a) { permute(a, order); });
+        sorted_ = true;
+    }
+
+    // ---- 5. ghosts: own particles within the shell of another's box --------
+    const double shell2 = shell_*shell_;
+    ghostSend_.assign(std::size_t(nRanks), {});
+    for (int s = 0; s < nRanks; ++s)
+    {
+        std::vector<char>& b = sendBuffers_[std::size_t(s)];
+        b.clear();
+        if (s == me)
+        {
+            continue;
+        }
+        ByteWriter w(b);
+        for (std::size_t i = 0; i < nOwned_; ++i)
+        {
+            if (decomposition_.distance2(s, p_.x[i]) < shell2)
+            {
+                ghostSend_[std::size_t(s)].push_back(std::int32_t(i));
+                packParticle(w, p_, i);
+            }
+        }
+    }
+    comm_->exchange(sendBuffers_, recvBuffers_);
+    ghostBegin_.assign(std::size_t(nRanks) + 1, nOwned_);
+    for (int r = 0; r < nRanks; ++r)
+    {
+        ghostBegin_[std::size_t(r)] = p_.size();
+        ByteReader rd(recvBuffers_[std::size_t(r)]);
+        while (!rd.done())
+        {
+            unpackParticle(rd, p_);
+        }
+    }
+    ghostBegin_[std::size_t(nRanks)] = p_.size();
+    const std::size_t n = p_.size();
+
+    // ---- 6. every list in the new indices ----------------------------------
+    std::unordered_map<std::int64_t, std::int32_t> index;
+    index.reserve(2*n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        index.emplace(p_.id[i], std::int32_t(i));
+    }
+    const auto indexOfId = [&](std::int64_t id)
+    {
+        const auto it = index.find(id);
+        return it == index.end() ? -1 : it->second;
+    };
+    const auto ownRow = [&](std::int32_t a, std::int32_t b)
+    {
+        return std::size_t(p_.id[a] < p_.id[b] ? a : b) < nOwned_;
+    };
+    // A row of this rank's whose other particle is not here: the shell is
+    // too thin for it (a bond stretched beyond it, or a particle moved far)
+    const auto missing = [&](std::int64_t a, std::int64_t b)
+    {
+        throw std::runtime_error
+        (
+            "dem::World: the pair or bond of particles " + std::to_string(a)
+          + " and " + std::to_string(b) + " reaches beyond the ghost shell ("
+          + std::to_string(shell_) + " m) at t = " + std::to_string(time_)
+          + " s: decompose with a wider shell"
+        );
+    };
+    const auto mine = [&](std::int64_t a, std::int64_t b)
+    {
+        const std::int32_t o = indexOfId(std::min(a, b));
+        return o >= 0 && std::size_t(o) < nOwned_;
+    };
+    std::vector<std::int32_t> identity(n);
+    std::iota(identity.begin(), identity.end(), 0);
+
+    {
+        const std::vector<Pair>& pr = pairs_.rows();
+        std::vector<Pair> rows;
+        std::vector<Vec3> roll;
+        rows.reserve(pr.size() + arrivedPairs.size());
+        for (std::size_t q = 0; q < pr.size(); ++q)
+        {
+            const std::int64_t ia = oldId[pr[q].i], ib = oldId[pr[q].j];
+            if (!mine(ia, ib))
+            {
+                continue;
+            }
+            const std::int32_t a = indexOfId(ia), b = indexOfId(ib);
+            if (a < 0 || b < 0)
+            {
+                missing(ia, ib);
+            }
+            Pair c = pr[q];
+            c.i = a;
+            c.j = b;
+            rows.push_back(c);
+            if (rolling)
+            {
+                roll.push_back(pairs_.rolling()[q]);
+            }
+        }
+        for (const Arrived& c : arrivedPairs)
+        {
+            const std::int32_t a = indexOfId(c.a), b = indexOfId(c.b);
+            if (a < 0 || b < 0 || !ownRow(a, b))
+            {
+                missing(c.a, c.b);
+            }
+            Pair q{};
+            q.i = a;
+            q.j = b;
+            q.bond = -1;
+            q.fs = c.fs;
+            rows.push_back(q);
+            if (rolling)
+            {
+                roll.push_back(c.rolling);
+            }
+        }
+        pairs_.assign(std::move(rows), std::move(roll));
+        pairs_.renumber(identity);
+    }
+    {
+        const std::vector<models::Bond>& br = bonds_.rows();
+        std::vector<models::Bond> rows;
+        std::vector<models::FlatJointFace> faces;
+        std::vector<models::ElementState> elements;
+        std::size_t nIntact = 0;
+        const auto add = [&]
+        (
+            models::Bond b, std::int32_t a, std::int32_t c,
+            const models::FlatJointFace* face,
+            const models::ElementState* e
+        )
+        {
+            b.i = a;
+            b.j = c;
+            nIntact += b.alive ? 1 : 0;
+            rows.push_back(b);
+            if (ne)
+            {
+                faces.push_back(*face);
+                elements.insert(elements.end(), e, e + ne);
+            }
+        };
+        for (std::size_t r = 0; r < br.size(); ++r)
+        {
+            const std::int64_t ia = oldId[br[r].i], ib = oldId[br[r].j];
+            if (!mine(ia, ib))
+            {
+                continue;
+            }
+            const std::int32_t a = indexOfId(ia), b = indexOfId(ib);
+            if (a < 0 || b < 0)
+            {
+                missing(ia, ib);
+            }
+            add
+            (
+                br[r], a, b,
+                ne ? &bonds_.faces()[r] : nullptr,
+                ne ? &bonds_.elements()[r*ne] : nullptr
+            );
+        }
+        for (std::size_t k = 0; k < arrivedBonds.size(); ++k)
+        {
+            const auto [ia, ib] = arrivedBondIds[k];
+            const std::int32_t a = indexOfId(ia), b = indexOfId(ib);
+            if (a < 0 || b < 0 || !ownRow(a, b))
+            {
+                missing(ia, ib);
+            }
+            add
+            (
+                arrivedBonds[k], a, b,
+                ne ? &arrivedFaces[k] : nullptr,
+                ne ? &arrivedElements[k*ne] : nullptr
+            );
+        }
+        bonds_.assign(std::move(rows), nIntact, std::move(faces), std::move(elements));
+        bonds_.renumber(identity);
+    }
+    {
+        std::vector<WallPair> wp;
+        for (const WallPair& c : wallPairs_)
+        {
+            const std::int32_t a = indexOfId(oldId[c.p]);
+            if (a >= 0 && std::size_t(a) < nOwned_)
+            {
+                wp.push_back(WallPair{a, c.wall, c.fs});
+            }
+        }
+        for (const ArrivedWall& c : arrivedWalls)
+        {
+            wp.push_back(WallPair{indexOfId(c.p), c.wall, c.fs});
+        }
+        std::sort
+        (
+            wp.begin(), wp.end(),
+            [](const WallPair& a, const WallPair& b)
+            {
+                return a.p != b.p ? a.p < b.p : a.wall < b.wall;
+            }
+        );
+        wallPairs_.swap(wp);
+    }
+    x0_ = p_.x;
+}
+
+
+void World::updateGhosts()
+{
+    const Stopwatch clock(stats_.communicationSeconds);
+    const int nRanks = comm_->size();
+    for (int s = 0; s < nRanks; ++s)
+    {
+        std::vector<char>& b = sendBuffers_[std::size_t(s)];
+        b.clear();
+        ByteWriter w(b);
+        for (const std::int32_t i : ghostSend_[std::size_t(s)])
+        {
+            w.put(p_.x[i]);
+            w.put(p_.v[i]);
+            w.put(p_.w[i]);
+        }
+    }
+    for (int r = 0; r < nRanks; ++r)
+    {
+        recvBuffers_[std::size_t(r)].resize
+        (
+            (ghostBegin_[r + 1] - ghostBegin_[r])*3*sizeof(Vec3)
+        );
+    }
+    comm_->exchangeKnown(sendBuffers_, recvBuffers_);
+    for (int r = 0; r < nRanks; ++r)
+    {
+        ByteReader rd(recvBuffers_[std::size_t(r)]);
+        for (std::size_t i = ghostBegin_[r]; i < ghostBegin_[r + 1]; ++i)
+        {
+            p_.x[i] = rd.get<Vec3>();
+            p_.v[i] = rd.get<Vec3>();
+            p_.w[i] = rd.get<Vec3>();
+        }
+    }
+}
+
+
+void World::addGhostValues(std::vector<double>& a)
+{
+    const Stopwatch clock(stats_.communicationSeconds);
+    const int nRanks = comm_->size();
+    for (int r = 0; r < nRanks; ++r)
+    {
+        std::vector<char>& b = sendBuffers_[std::size_t(r)];
+        b.clear();
+        ByteWriter w(b);
+        for (std::size_t i = ghostBegin_[r]; i < ghostBegin_[r + 1]; ++i)
+        {
+            w.put(a[i]);
+        }
+    }
+    for (int s = 0; s < nRanks; ++s)
+    {
+        recvBuffers_[std::size_t(s)].resize(ghostSend_[std::size_t(s)].size()*sizeof(double));
+    }
+    comm_->exchangeKnown(sendBuffers_, recvBuffers_);
+    for (int s = 0; s < nRanks; ++s)
+    {
+        ByteReader rd(recvBuffers_[std::size_t(s)]);
+        for (const std::int32_t i : ghostSend_[std::size_t(s)])
+        {
+            a[i] += rd.get<double>();
+        }
+    }
+}
+
+
+void World::addGhostValues(std::vector<Vec3>& a)
+{
+    const Stopwatch clock(stats_.communicationSeconds);
+    const int nRanks = comm_->size();
+    for (int r = 0; r < nRanks; ++r)
+    {
+        std::vector<char>& b = sendBuffers_[std::size_t(r)];
+        b.clear();
+        ByteWriter w(b);
+        for (std::size_t i = ghostBegin_[r]; i < ghostBegin_[r + 1]; ++i)
+        {
+            w.put(a[i]);
+        }
+    }
+    for (int s = 0; s < nRanks; ++s)
+    {
+        recvBuffers_[std::size_t(s)].resize(ghostSend_[std::size_t(s)].size()*sizeof(Vec3));
+    }
+    comm_->exchangeKnown(sendBuffers_, recvBuffers_);
+    for (int s = 0; s < nRanks; ++s)
+    {
+        ByteReader rd(recvBuffers_[std::size_t(s)]);
+        for (const std::int32_t i : ghostSend_[std::size_t(s)])
+        {
+            a[i] += rd.get<Vec3>();
+        }
+    }
+}
+
+
+void World::addGhostForces()
+{
+    const Stopwatch clock(stats_.communicationSeconds);
+    // Force and moment in one message
+    const int nRanks = comm_->size();
+    for (int r = 0; r < nRanks; ++r)
+    {
+        std::vector<char>& b = sendBuffers_[std::size_t(r)];
+        b.clear();
+        ByteWriter w(b);
+        for (std::size_t i = ghostBegin_[r]; i < ghostBegin_[r + 1]; ++i)
+        {
+            w.put(p_.f[i]);
+            w.put(p_.m[i]);
+        }
+    }
+    for (int s = 0; s < nRanks; ++s)
+    {
+        recvBuffers_[std::size_t(s)].resize(ghostSend_[std::size_t(s)].size()*2*sizeof(Vec3));
+    }
+    comm_->exchangeKnown(sendBuffers_, recvBuffers_);
+    for (int s = 0; s < nRanks; ++s)
+    {
+        ByteReader rd(recvBuffers_[std::size_t(s)]);
+        for (const std::int32_t i : ghostSend_[std::size_t(s)])
+        {
+            p_.f[i] += rd.get<Vec3>();
+            p_.m[i] += rd.get<Vec3>();
+        }
+    }
+}
+
+
+Particles World::gatherParticles() const
+{
+    if (!comm_)
+    {
+        Particles all = p_;
+        std::vector<std::int32_t> order(all.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::sort
+        (
+            order.begin(), order.end(),
+            [&](std::int32_t a, std::int32_t b) { return all.id[a] < all.id[b]; }
+        );
+        all.forEachArray([&](const char*, auto& a) { permute(a, order); });
+        return all;
+    }
+    std::vector<char> mine;
+    ByteWriter w(mine);
+    for (std::size_t i = 0; i < nOwned_; ++i)
+    {
+        packParticle(w, p_, i);
+    }
+    const std::vector<std::vector<char>> every = comm_->allGather(mine);
+    Particles all;
+    for (const std::vector<char>& b : every)
+    {
+        ByteReader rd(b);
+        while (!rd.done())
+        {
+            unpackParticle(rd, all);
+        }
+    }
+    std::vector<std::int32_t> order(all.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort
+    (
+        order.begin(), order.end(),
+        [&](std::int32_t a, std::int32_t b) { return all.id[a] < all.id[b]; }
+    );
+    all.forEachArray([&](const char*, auto& a) { permute(a, order); });
+    return all;
+}
+
+
+std::vector<BreakEvent> World::gatherBreaks() const
+{
+    std::vector<BreakEvent> all;
+    if (!comm_)
+    {
+        all = breaks_;
+    }
+    else
+    {
+        std::vector<char> mine;
+        ByteWriter w(mine);
+        for (const BreakEvent& e : breaks_)
+        {
+            w.put(e);
+        }
+        for (const std::vector<char>& b : comm_->allGather(mine))
+        {
+            ByteReader rd(b);
+            while (!rd.done())
+            {
+                all.push_back(rd.get<BreakEvent>());
+            }
+        }
+    }
+    std::stable_sort
+    (
+        all.begin(), all.end(),
+        [](const BreakEvent& a, const BreakEvent& b)
+        {
+            if (a.time != b.time) return a.time < b.time;
+            if (a.idA != b.idA) return a.idA < b.idA;
+            if (a.idB != b.idB) return a.idB < b.idB;
+            return a.element < b.element;
+        }
+    );
+    return all;
+}
+
+
+std::size_t World::nBondsTotal() const
+{
+    std::uint64_t n = bonds_.nIntact();
+    if (comm_)
+    {
+        comm_->sum(&n, 1);
+    }
+    return std::size_t(n);
+}
+
+} // namespace dem

@@ -1,0 +1,344 @@
+// The decomposed DEM against the serial one (issue 13, item 3): run with
+// mpirun -np 1, 2 and 3. Every rank builds the same whole sample and runs
+// it serially as the reference; a copy is decomposed over all ranks and
+// run alike; the gathered results are compared.
+//
+// The runs are undamped (see bondedBox). Tolerances: the decomposed run
+// sums the forces on a particle in another order (its own pairs, then its
+// ghosts' shares from other ranks), so it differs from the serial run by
+// round-off, ~1e-16 relative per step, which the contacts that open and
+// close amplify about tenfold per few hundred steps. Measured over the
+// runs here (printed): positions 4e-13 of rMin, velocities and forces up
+// to 6e-11 of the largest, wall forces 1e-13. The bound is 1e-9, the
+// issue's. Faults put in on purpose fail it by far: the ghosts' forces not
+// returned to their owners gave force differences of 46 (the largest
+// force's), the pairs' shear history not migrated 0.38 (crossing test).
+#include "decompositionTest.hpp"
+
+#include "dem/World.hpp"
+#include "dem/kernels/WallForces.hpp"
+#include "dem/procedures/Packing.hpp"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+using namespace dem;
+
+namespace
+{
+
+Packing box(std::size_t n, std::uint64_t seed)
+{
+    PackingParameters pp;
+    pp.nParticles = n;
+    pp.rMin = 0.5e-3;
+    pp.rMax = 1.0e-3;
+    pp.porosity = 0.4;
+    pp.modulus = 1e8;
+    pp.seed = seed;
+    pp.relaxSteps = 300;
+    return packBox(pp);
+}
+
+World bondedBox(const Packing& pk, bool flatJoint, std::uint64_t seed)
+{
+    ContactParameters cp;
+    cp.modulus = 1e8;
+    cp.stiffnessRatio = 2.5;
+    cp.friction = 0.5;
+    BondParameters bp;
+    bp.modulus = 1e8;
+    bp.stiffnessRatio = 2.5;
+    bp.tensileStrength = 1e12;
+    bp.cohesion = 1e12;
+    bp.gapTolerance = 0.05e-3;
+    if (flatJoint)
+    {
+        bp.model = BondParameters::Model::flatJoint;
+        bp.flatJoint.radialElements = 1;
+        bp.flatJoint.angularElements = 3;
+        bp.flatJoint.gappedFraction = 0.2;
+        bp.flatJoint.residualFriction = 0.5;
+    }
+    // Undamped: local damping's sgn(v) is discontinuous at v = 0, so a
+    // particle at rest whose velocity is round-off in both runs may be
+    // damped one way in one and the other way in the other
+    IntegrationParameters ip;
+    ip.damping = 0.0;
+    World world(cp, bp, ip, seed);
+    addPacking(world, pk, 2600, 0.0);
+    world.bondContacts();
+    return world;
+}
+
+//- Largest differences of two gathered particle sets (same ids)
+struct Difference
+{
+    double x = 0;   //!< position, over rMin
+    double v = 0;   //!< velocity, over the largest speed
+    double f = 0;   //!< contact force, over the largest force
+};
+
+Difference compare(const Particles& a, const Particles& b, double rMin)
+{
+    REQUIRE(a.size() == b.size());
+    double vMax = 0, fMax = 0;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        REQUIRE(a.id[i] == b.id[i]);
+        vMax = std::max(vMax, norm(a.v[i]));
+        fMax = std::max(fMax, norm(a.f[i]));
+    }
+    Difference d;
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        d.x = std::max(d.x, norm(a.x[i] - b.x[i])/rMin);
+        d.v = std::max(d.v, norm(a.v[i] - b.v[i])/vMax);
+        d.f = std::max(d.f, norm(a.f[i] - b.f[i])/fMax);
+    }
+    return d;
+}
+
+std::array<int, 3> along(int axis)
+{
+    std::array<int, 3> c{1, 1, 1};
+    c[axis] = demTestCommunicator->size();
+    return c;
+}
+
+} // namespace
+
+
+TEST_CASE("decomposed: the elastic response of a confined bonded box agrees"
+          " with serial to 1e-9", "[mpi]")
+{
+    const Packing pk = box(2000, 3);
+    for (int axis = 0; axis < 3; ++axis)
+    {
+        World serial = bondedBox(pk, false, 5);
+        // Lateral walls servo to 0.5 MPa, the top platen moves in. The
+        // servo gain is fixed (from the initial contacts): the automatic
+        // gain follows the count of wall contacts, which jumps when a
+        // particle touches a wall, and a contact made one step apart by
+        // round-off would then differ by far more than round-off
+        serial.initialise();
+        for (const BoxWall k : {BoxWall::xMin, BoxWall::xMax, BoxWall::yMin, BoxWall::yMax})
+        {
+            Wall& w = serial.wall(k);
+            w.motion = Wall::Motion::servo;
+            w.targetStress = 0.5e6;
+            w.maxSpeed = 0.05;
+            w.gain = 0.5*kernels::wallArea(serial.walls(), w)
+                   /(w.stiffness*serial.timeStep());
+        }
+        Wall& top = serial.wall(BoxWall::zMax);
+        top.motion = Wall::Motion::velocity;
+        top.velocity = {0, 0, -0.02};
+        // Both start from an initialise with these walls (servo speeds),
+        // and so re-sort at the same rebuilds
+        World parallel = serial;
+        parallel.decompose(demTestCommunicator, along(axis));
+        serial.initialise();
+        parallel.initialise();
+
+        serial.run(600);
+        parallel.run(600);
+
+        const Difference d = compare
+        (
+            serial.gatherParticles(), parallel.gatherParticles(), 0.5e-3
+        );
+        double fw = 0, fwMax = 0;
+        for (std::size_t k = 0; k < serial.walls().size(); ++k)
+        {
+            fwMax = std::max(fwMax, norm(serial.walls()[k].force));
+            fw = std::max(fw, norm(serial.walls()[k].force - parallel.walls()[k].force));
+        }
+        fw /= fwMax;
+        const std::size_t nb = parallel.nBondsTotal();
+        std::printf
+        (
+            "decomposed %d x %d x %d: %zu own on rank %d, x %.2e, v %.2e,"
+            " f %.2e, wall force %.2e, top stress %.6g MPa\n",
+            along(axis)[0], along(axis)[1], along(axis)[2],
+            parallel.nOwned(), demTestCommunicator->rank(), d.x, d.v, d.f, fw,
+            serial.walls()[5].stress/1e6
+        );
+        CHECK(nb == serial.nBonds());
+        CHECK(parallel.stepCount() == serial.stepCount());
+        CHECK(std::abs(parallel.time() - serial.time()) < 1e-12*serial.time());
+        CHECK(d.x < 1e-9);
+        CHECK(d.v < 1e-9);
+        CHECK(d.f < 1e-9);
+        CHECK(fw < 1e-9);
+        // The platen has loaded the sample: a comparison of something
+        CHECK(serial.walls()[5].stress > 0.1e6);
+    }
+}
+
+
+TEST_CASE("decomposed: a bond stretched across a subdomain boundary breaks"
+          " at the serial step", "[mpi]")
+{
+    ContactParameters cp;
+    cp.modulus = 1e8;
+    cp.stiffnessRatio = 2.5;
+    BondParameters bp;
+    bp.modulus = 1e8;
+    bp.stiffnessRatio = 2.5;
+    bp.tensileStrength = 2e6;
+    bp.cohesion = 1e12;
+    IntegrationParameters ip;
+    ip.timeStep = 1e-7;   // both particles' motion is set: no critical step
+    const int nRanks = demTestCommunicator->size();
+    // Boxes of 2 mm along x over [-L, L]; the pair straddles the first
+    // boundary, so that with 3 ranks the last one has no particle
+    const double L = 3e-3, r = 0.5e-3;
+    const double xb = -L + 2*L/nRanks*(nRanks > 1 ? 1 : 0.5);
+    World serial(cp, bp, ip, 1);
+    serial.addParticle({xb - r, 0, 0}, r, 2600, {0, 0, 0}, Fixity::fixVelocity | Fixity::fixSpin);
+    serial.addParticle({xb + r, 0, 0}, r, 2600, {0.2, 0, 0}, Fixity::fixVelocity | Fixity::fixSpin);
+    REQUIRE(serial.bondContacts() == 1);
+    World parallel = serial;
+    Decomposition d;
+    d.lo = {-L, -L, -L};
+    d.hi = {L, L, L};
+    d.cells = {nRanks, 1, 1};
+    parallel.decompose(demTestCommunicator, d);
+    REQUIRE(parallel.nOwned() == std::size_t(nRanks == 1 ? 2 : (demTestCommunicator->rank() < 2 ? 1 : 0)));
+
+    for (int s = 0; s < 5000 && serial.nBonds() > 0; ++s)
+    {
+        serial.step();
+    }
+    const std::uint64_t steps = serial.stepCount();
+    parallel.run(steps);
+    const std::size_t after = parallel.nBondsTotal();
+    const std::vector<BreakEvent> breaks = parallel.gatherBreaks();
+
+    REQUIRE(serial.breaks().size() == 1);
+    REQUIRE(breaks.size() == 1);
+    CHECK(after == 0);
+    CHECK(breaks[0].idA == serial.breaks()[0].idA);
+    CHECK(breaks[0].idB == serial.breaks()[0].idB);
+    CHECK(breaks[0].mode == models::BreakMode::tension);
+    // The same step: the times agree to well within one step
+    CHECK(std::abs(breaks[0].time - serial.breaks()[0].time) < 0.01*serial.timeStep());
+    std::printf("decomposed pair: break at step %.0f, rank %d owns %zu\n",
+        serial.breaks()[0].time/serial.timeStep(), demTestCommunicator->rank(),
+        parallel.nOwned());
+}
+
+
+TEST_CASE("decomposed: particles crossing boundaries back and forth keep"
+          " their bonds and contact history", "[mpi]")
+{
+    const Packing pk = box(1200, 7);
+    for (const bool flat : {false, true})
+    {
+        World serial = bondedBox(pk, flat, 9);
+        serial.removeWalls();
+        // Random motion inside, for bond loads and history; small, as the
+        // contacts it opens and closes make the motion chaotic, and the
+        // round-off difference then grows tenfold per ~300 steps
+        Random rng(11);
+        for (std::size_t i = 0; i < serial.particles().size(); ++i)
+        {
+            serial.setVelocity
+            (
+                std::int32_t(i),
+                {rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01)}
+            );
+        }
+        // Both start with their first rebuild, so that they re-sort at
+        // the same rebuilds
+        World parallel = serial;
+        parallel.decompose(demTestCommunicator, along(0));
+        serial.initialise();
+        parallel.initialise();
+        const double span = pk.hi.x - pk.lo.x;
+
+        // The whole sample moves +x by a third of its width, back by two
+        // thirds, and forth again: particles cross the boundaries each way
+        const double dt = serial.timeStep();
+        const int phase = 600;
+        const double u = span/3.0/(phase*dt);
+        std::size_t moved = 0;
+        for (const double sign : {1.0, -1.0, -1.0, 1.0})
+        {
+            for (World* w : {&serial, &parallel})
+            {
+                for (std::size_t i = 0; i < w->nOwned(); ++i)
+                {
+                    const Vec3 v = w->particles().v[i];
+                    w->setVelocity(std::int32_t(i), v + Vec3{sign*u, 0, 0});
+                }
+            }
+            const Particles before = parallel.gatherParticles();
+            serial.run(phase);
+            parallel.run(phase);
+            const Particles after = parallel.gatherParticles();
+            for (std::size_t i = 0; i < before.size(); ++i)
+            {
+                const Decomposition& d = parallel.decomposition();
+                moved += d.owner(before.x[i]) != d.owner(after.x[i]);
+            }
+            for (World* w : {&serial, &parallel})
+            {
+                for (std::size_t i = 0; i < w->nOwned(); ++i)
+                {
+                    const Vec3 v = w->particles().v[i];
+                    w->setVelocity(std::int32_t(i), v - Vec3{sign*u, 0, 0});
+                }
+            }
+        }
+        const Difference d = compare
+        (
+            serial.gatherParticles(), parallel.gatherParticles(), 0.5e-3
+        );
+        const std::size_t nb = parallel.nBondsTotal();
+        std::printf
+        (
+            "decomposed %s, crossing: %zu changes of subdomain, %zu bonds,"
+            " x %.2e, v %.2e, f %.2e\n",
+            flat ? "flat joints" : "parallel bonds", moved, nb, d.x, d.v, d.f
+        );
+        CHECK(nb == serial.nBonds());
+        CHECK(serial.nBonds() > 1000);
+        if (demTestCommunicator->size() > 1)
+        {
+            CHECK(moved > 200);
+        }
+        CHECK(d.x < 1e-9);
+        CHECK(d.v < 1e-9);
+        CHECK(d.f < 1e-9);
+    }
+}
+
+
+TEST_CASE("decomposed: bad decompositions are refused", "[mpi]")
+{
+    const Packing pk = box(300, 3);
+    World w = bondedBox(pk, false, 5);
+    const int n = demTestCommunicator->size();
+    CHECK_THROWS_WITH
+    (
+        World(w).decompose(demTestCommunicator, std::array<int, 3>{n + 1, 1, 1}),
+        Catch::Contains("subdomains for")
+    );
+    if (n > 1)
+    {
+        // Thin boxes: the cube is ~9 mm, the shell 2.3 mm
+        CHECK_THROWS_WITH
+        (
+            World(w).decompose(demTestCommunicator, std::array<int, 3>{n, 1, 1}, 6e-3),
+            Catch::Contains("thinner than the ghost shell")
+        );
+    }
+    World d = w;
+    d.decompose(demTestCommunicator, along(2));
+    CHECK_THROWS_WITH(d.bondContacts(), Catch::Contains("not on a decomposed world"));
+}
