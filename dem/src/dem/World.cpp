@@ -1081,6 +1081,10 @@ const WorldStatistics& World::statistics() const
        + bonds_.bytes()
        + wallPairs_.capacity()*sizeof(WallPair)
        + search_.bytes();
+    // Decomposed: the exchange buffers and the ghosts' send lists
+    for (const auto& v : sendBuffers_) { b += v.capacity(); }
+    for (const auto& v : recvBuffers_) { b += v.capacity(); }
+    for (const auto& v : ghostSend_) { b += v.capacity()*sizeof(std::int32_t); }
     stats_.bytes = b;
     return stats_;
 }

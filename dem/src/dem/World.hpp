@@ -245,6 +245,15 @@ public:
     //  (time, idA, idB, element): within one step the order is not the
     //  serial run's
     std::vector<BreakEvent> gatherBreaks() const;
+    //- Collective: the whole world's state on every rank, as a serial
+    //  World would hold it (particles in id order, every list in those
+    //  indices); restore() it into a World, or write it (io::writeState
+    //  does, on rank 0). Not decomposed: state().
+    WorldState gatherState() const;
+    //- This process's rank (0 when not decomposed)
+    int rank() const;
+    //- Collective when decomposed: is flag true on any rank?
+    bool anyRank(bool flag) const;
     //- Collective: intact bonds on all ranks
     std::size_t nBondsTotal() const;
 
@@ -353,8 +362,6 @@ private:
     //- Each ghost's value added to its owner's
     void addGhostValues(std::vector<double>& a);
     void addGhostValues(std::vector<Vec3>& a);
-    //- Any rank true
-    bool anyRank(bool flag) const;
     //- Stable Morton order of the first n particles
     std::vector<std::int32_t> mortonOrder(std::size_t n) const;
 

@@ -470,6 +470,10 @@ void World::redistribute(bool replicated)
         std::vector<Pair> rows;
         std::vector<Vec3> roll;
         rows.reserve(pr.size() + arrivedPairs.size());
+        if (rolling)
+        {
+            roll.reserve(rows.capacity());
+        }
         for (std::size_t q = 0; q < pr.size(); ++q)
         {
             const std::int64_t ia = oldId[pr[q].i], ib = oldId[pr[q].j];
@@ -518,6 +522,12 @@ void World::redistribute(bool replicated)
         std::vector<models::FlatJointFace> faces;
         std::vector<models::ElementState> elements;
         std::size_t nIntact = 0;
+        rows.reserve(br.size() + arrivedBonds.size());
+        if (ne)
+        {
+            faces.reserve(rows.capacity());
+            elements.reserve(rows.capacity()*ne);
+        }
         const auto add = [&]
         (
             models::Bond b, std::int32_t a, std::int32_t c,
@@ -597,6 +607,13 @@ void World::redistribute(bool replicated)
         wallPairs_.swap(wp);
     }
     x0_ = p_.x;
+    if (replicated)
+    {
+        // The arrays had room for the whole sample: give it back
+        p_.forEachArray([](const char*, auto& a) { a.shrink_to_fit(); });
+        x0_.shrink_to_fit();
+        std::vector<std::uint64_t>().swap(keys_);
+    }
 }
 
 
@@ -809,6 +826,240 @@ std::vector<BreakEvent> World::gatherBreaks() const
         }
     );
     return all;
+}
+
+
+WorldState World::gatherState() const
+{
+    if (!comm_)
+    {
+        return state();
+    }
+    const std::size_t ne = std::size_t(bonds_.nElements());
+    const bool rolling = !pairs_.rolling().empty();
+    std::vector<char> mine;
+    ByteWriter w(mine);
+    w.put(std::uint64_t(nOwned_));
+    for (std::size_t i = 0; i < nOwned_; ++i)
+    {
+        packParticle(w, p_, i);
+        w.put(x0_[i]);
+    }
+    const std::vector<Pair>& pr = pairs_.rows();
+    w.put(std::uint64_t(pr.size()));
+    for (std::size_t q = 0; q < pr.size(); ++q)
+    {
+        w.put(p_.id[pr[q].i]);
+        w.put(p_.id[pr[q].j]);
+        w.put(pr[q].fs);
+        w.put(rolling ? pairs_.rolling()[q] : Vec3{0, 0, 0});
+    }
+    const std::vector<models::Bond>& br = bonds_.rows();
+    w.put(std::uint64_t(br.size()));
+    for (std::size_t r = 0; r < br.size(); ++r)
+    {
+        w.put(p_.id[br[r].i]);
+        w.put(p_.id[br[r].j]);
+        w.put(br[r]);
+        if (ne)
+        {
+            w.put(bonds_.faces()[r]);
+            for (std::size_t k = 0; k < ne; ++k)
+            {
+                w.put(bonds_.elements()[r*ne + k]);
+            }
+        }
+    }
+    w.put(std::uint64_t(wallPairs_.size()));
+    for (const WallPair& c : wallPairs_)
+    {
+        w.put(p_.id[c.p]);
+        w.put(c.wall);
+        w.put(c.fs);
+    }
+    const std::vector<std::vector<char>> every = comm_->allGather(mine);
+
+    WorldState s;
+    s.contact = contact_;
+    s.bond = bond_;
+    s.integration = integration_;
+    s.rng = random_.state();
+    std::vector<Vec3> x0;
+    struct IdPair { std::int64_t a, b; Pair row; Vec3 rolling; };
+    std::vector<IdPair> pairs;
+    struct IdBond { std::int64_t a, b; };
+    std::vector<IdBond> bondIds;
+    std::vector<models::Bond> bonds;
+    std::vector<models::FlatJointFace> faces;
+    std::vector<models::ElementState> elements;
+    struct IdWall { std::int64_t p; std::int32_t wall; Vec3 fs; };
+    std::vector<IdWall> walls;
+    for (const std::vector<char>& b : every)
+    {
+        ByteReader rd(b);
+        const auto np = rd.get<std::uint64_t>();
+        for (std::uint64_t k = 0; k < np; ++k)
+        {
+            unpackParticle(rd, s.particles);
+            x0.push_back(rd.get<Vec3>());
+        }
+        const auto nq = rd.get<std::uint64_t>();
+        for (std::uint64_t k = 0; k < nq; ++k)
+        {
+            IdPair c{};
+            c.a = rd.get<std::int64_t>();
+            c.b = rd.get<std::int64_t>();
+            c.row.fs = rd.get<Vec3>();
+            c.rolling = rd.get<Vec3>();
+            pairs.push_back(c);
+        }
+        const auto nb = rd.get<std::uint64_t>();
+        for (std::uint64_t k = 0; k < nb; ++k)
+        {
+            IdBond c;
+            c.a = rd.get<std::int64_t>();
+            c.b = rd.get<std::int64_t>();
+            bondIds.push_back(c);
+            bonds.push_back(rd.get<models::Bond>());
+            if (ne)
+            {
+                faces.push_back(rd.get<models::FlatJointFace>());
+                for (std::size_t e = 0; e < ne; ++e)
+                {
+                    elements.push_back(rd.get<models::ElementState>());
+                }
+            }
+        }
+        const auto nw = rd.get<std::uint64_t>();
+        for (std::uint64_t k = 0; k < nw; ++k)
+        {
+            IdWall c;
+            c.p = rd.get<std::int64_t>();
+            c.wall = rd.get<std::int32_t>();
+            c.fs = rd.get<Vec3>();
+            walls.push_back(c);
+        }
+    }
+
+    // Particles in id order; every list in those indices, oriented and
+    // sorted as a serial World keeps them
+    const std::size_t n = s.particles.size();
+    std::vector<std::int32_t> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort
+    (
+        order.begin(), order.end(),
+        [&](std::int32_t a, std::int32_t b)
+        {
+            return s.particles.id[a] < s.particles.id[b];
+        }
+    );
+    s.particles.forEachArray([&](const char*, auto& a) { permute(a, order); });
+    permute(x0, order);
+    s.rebuildPositions = std::move(x0);
+    std::unordered_map<std::int64_t, std::int32_t> index;
+    index.reserve(2*n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        index.emplace(s.particles.id[i], std::int32_t(i));
+    }
+    std::vector<std::int32_t> identity(n);
+    std::iota(identity.begin(), identity.end(), 0);
+
+    BondStore store;
+    if (ne)
+    {
+        store.setFlatJoint(bonds_.nRadial(), bonds_.nAngular());
+    }
+    std::size_t nIntact = 0;
+    for (std::size_t k = 0; k < bonds.size(); ++k)
+    {
+        bonds[k].i = index.at(bondIds[k].a);
+        bonds[k].j = index.at(bondIds[k].b);
+        nIntact += bonds[k].alive ? 1 : 0;
+    }
+    store.assign(std::move(bonds), nIntact, std::move(faces), std::move(elements));
+    store.renumber(identity);
+
+    PairList list;
+    {
+        std::vector<Pair> rows;
+        std::vector<Vec3> roll;
+        for (const IdPair& c : pairs)
+        {
+            Pair q = c.row;
+            q.i = index.at(c.a);
+            q.j = index.at(c.b);
+            q.bond = -1;
+            rows.push_back(q);
+            if (rolling)
+            {
+                roll.push_back(c.rolling);
+            }
+        }
+        list.assign(std::move(rows), std::move(roll));
+        list.renumber(identity);
+    }
+    // Each pair's link to its bond row, as the step keeps them
+    std::vector<Pair> rows = list.rows();
+    {
+        const std::vector<models::Bond>& b = store.rows();
+        std::size_t r = 0;
+        for (Pair& c : rows)
+        {
+            const std::uint64_t key = pairKey(c.i, c.j);
+            while (r < b.size() && pairKey(b[r].i, b[r].j) < key)
+            {
+                ++r;
+            }
+            // The last of equal rows (a broken row before a new one)
+            std::size_t q = r;
+            while (q + 1 < b.size() && pairKey(b[q + 1].i, b[q + 1].j) == key)
+            {
+                ++q;
+            }
+            if (q < b.size() && pairKey(b[q].i, b[q].j) == key && store.kept(q))
+            {
+                c.bond = std::int32_t(q);
+            }
+        }
+    }
+    s.pairs = std::move(rows);
+    s.rolling = list.rolling();
+    s.bonds = store.rows();
+    s.faces = store.faces();
+    s.elements = store.elements();
+    s.walls = walls_;
+    s.rebuildWallPoints = wallPoint0_;
+    for (const IdWall& c : walls)
+    {
+        s.wallPairs.push_back(WallPair{index.at(c.p), c.wall, c.fs});
+    }
+    std::sort
+    (
+        s.wallPairs.begin(), s.wallPairs.end(),
+        [](const WallPair& a, const WallPair& b)
+        {
+            return a.p != b.p ? a.p < b.p : a.wall < b.wall;
+        }
+    );
+    s.symmetryPlanes = symmetryPlanes_;
+    s.breaks = gatherBreaks();
+    s.counters = counters();
+    double d2 = maxDisplacement2_;
+    comm_->max(&d2, 1);
+    std::uint64_t nScaled = nScaled_;
+    comm_->sum(&nScaled, 1);
+    s.counters.maxDisplacement2 = d2;
+    s.counters.nBonds = store.nIntact();
+    s.counters.nDensityScaled = std::size_t(nScaled);
+    return s;
+}
+
+
+int World::rank() const
+{
+    return comm_ ? comm_->rank() : 0;
 }
 
 

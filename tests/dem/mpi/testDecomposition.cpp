@@ -16,6 +16,7 @@
 #include "decompositionTest.hpp"
 
 #include "dem/World.hpp"
+#include "dem/io/StateFile.hpp"
 #include "dem/kernels/WallForces.hpp"
 #include "dem/procedures/Packing.hpp"
 
@@ -341,4 +342,83 @@ TEST_CASE("decomposed: bad decompositions are refused", "[mpi]")
     World d = w;
     d.decompose(demTestCommunicator, along(2));
     CHECK_THROWS_WITH(d.bondContacts(), Catch::Contains("not on a decomposed world"));
+}
+
+
+TEST_CASE("decomposed: the state file written by all ranks restarts a"
+          " serial run and a decomposed one", "[mpi]")
+{
+    const Packing pk = box(1500, 4);
+    for (const bool flat : {false, true})
+    {
+        World serial = bondedBox(pk, flat, 6);
+        serial.initialise();
+        for (const BoxWall k : {BoxWall::xMin, BoxWall::xMax, BoxWall::yMin, BoxWall::yMax})
+        {
+            Wall& w = serial.wall(k);
+            w.motion = Wall::Motion::servo;
+            w.targetStress = 0.5e6;
+            w.maxSpeed = 0.05;
+            w.gain = 0.5*kernels::wallArea(serial.walls(), w)
+                   /(w.stiffness*serial.timeStep());
+        }
+        Wall& top = serial.wall(BoxWall::zMax);
+        top.motion = Wall::Motion::velocity;
+        top.velocity = {0, 0, -0.02};
+        World parallel = serial;
+        parallel.decompose(demTestCommunicator, along(2));
+        serial.initialise();
+        parallel.initialise();
+
+        serial.run(300);
+        parallel.run(300);
+        const std::string path = "decomposedRestart.h5";
+        io::writeState(parallel, path);
+
+        // The file is a serial World's: read by one process ...
+        World restartedSerial(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+        io::readState(restartedSerial, path);
+        CHECK(restartedSerial.particles().size() == serial.particles().size());
+        CHECK(restartedSerial.nBonds() == serial.nBonds());
+        CHECK(restartedSerial.stepCount() == serial.stepCount());
+        // ... or decomposed again over the ranks
+        World restartedParallel(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+        io::readState(restartedParallel, path);
+        restartedParallel.decompose(demTestCommunicator, along(0));
+
+        serial.run(300);
+        parallel.run(300);
+        restartedSerial.run(300);
+        restartedParallel.run(300);
+        const Particles ref = serial.gatherParticles();
+        const Difference a = compare(ref, parallel.gatherParticles(), 0.5e-3);
+        const Difference b = compare(ref, restartedSerial.gatherParticles(), 0.5e-3);
+        const Difference c = compare(ref, restartedParallel.gatherParticles(), 0.5e-3);
+        double fw = 0, fwMax = 0;
+        for (std::size_t k = 0; k < serial.walls().size(); ++k)
+        {
+            fwMax = std::max(fwMax, norm(serial.walls()[k].force));
+            fw = std::max(fw, norm(serial.walls()[k].force - restartedParallel.walls()[k].force));
+            fw = std::max(fw, norm(serial.walls()[k].force - restartedSerial.walls()[k].force));
+        }
+        fw /= fwMax;
+        std::printf
+        (
+            "decomposed restart (%s): uninterrupted f %.2e, restarted serial"
+            " x %.2e f %.2e, restarted decomposed x %.2e f %.2e, walls %.2e\n",
+            flat ? "flat joints" : "parallel bonds", a.f, b.x, b.f, c.x, c.f, fw
+        );
+        CHECK(restartedSerial.nBonds() == serial.nBonds());
+        CHECK(restartedParallel.nBondsTotal() == serial.nBonds());
+        CHECK(restartedSerial.stepCount() == serial.stepCount());
+        CHECK(b.x < 1e-9);
+        CHECK(b.f < 1e-9);
+        CHECK(c.x < 1e-9);
+        CHECK(c.f < 1e-9);
+        CHECK(fw < 1e-9);
+        if (demTestCommunicator->rank() == 0)
+        {
+            std::remove(path.c_str());
+        }
+    }
 }

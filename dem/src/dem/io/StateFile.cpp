@@ -282,6 +282,37 @@ std::string directoryOf(const std::string& p)
 
 void writeState(const World& w, const std::string& path)
 {
+    if (w.decomposed())
+    {
+        // Collective: the whole state gathered, written by rank 0 as a
+        // serial World's; every rank returns when it is written, and
+        // throws if rank 0 could not write it
+        WorldState s = w.gatherState();
+        std::string error;
+        if (w.rank() == 0)
+        {
+            try
+            {
+                World whole(s.contact, s.bond, s.integration);
+                whole.restore(std::move(s));
+                writeState(whole, path);
+            }
+            catch (const std::exception& e)
+            {
+                error = e.what();
+            }
+        }
+        if (w.anyRank(!error.empty()))
+        {
+            throw StateFileError
+            (
+                error.empty()
+              ? "dem::io::writeState: rank 0 could not write " + path
+              : error
+            );
+        }
+        return;
+    }
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
     const Context ctx{path};
     const std::string tmp = path + ".tmp." + std::to_string(::getpid());
