@@ -254,6 +254,9 @@ public:
     int rank() const;
     //- Collective when decomposed: is flag true on any rank?
     bool anyRank(bool flag) const;
+    //- Collective when decomposed: values summed over the ranks, in place
+    //  (nothing when not decomposed)
+    void sumOverRanks(double* values, std::size_t n) const;
     //- Collective: intact bonds on all ranks
     std::size_t nBondsTotal() const;
 

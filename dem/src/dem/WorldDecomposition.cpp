@@ -1057,6 +1057,16 @@ WorldState World::gatherState() const
 }
 
 
+void World::sumOverRanks(double* values, std::size_t n) const
+{
+    if (comm_)
+    {
+        const Stopwatch clock(stats_.communicationSeconds);
+        comm_->sum(values, n);
+    }
+}
+
+
 int World::rank() const
 {
     return comm_ ? comm_->rank() : 0;

@@ -18,6 +18,8 @@
 #include "dem/World.hpp"
 #include "dem/io/StateFile.hpp"
 #include "dem/kernels/WallForces.hpp"
+#include "dem/procedures/Genesis.hpp"
+#include "dem/procedures/LabTest.hpp"
 #include "dem/procedures/Packing.hpp"
 
 #include <catch2/catch.hpp>
@@ -419,6 +421,101 @@ TEST_CASE("decomposed: the state file written by all ranks restarts a"
         if (demTestCommunicator->rank() == 0)
         {
             std::remove(path.c_str());
+        }
+    }
+}
+
+
+namespace
+{
+
+//- A small genesis sample, bonds of 1 MPa (breakable), as testLabTest's
+World rockSample()
+{
+    GenesisParameters gp;
+    gp.packing.lo = Vec3{0, 0, 0};
+    gp.packing.hi = Vec3{0.009, 0.009, 0.013};
+    gp.packing.rMin = 0.5e-3;
+    gp.packing.rMax = 1.0e-3;
+    gp.packing.porosity = 0.4;
+    gp.packing.modulus = 1e8;
+    gp.packing.relaxSteps = 200;
+    gp.packing.seed = 2;
+    gp.seed = 2;
+    gp.contact.modulus = 1e8;
+    gp.contact.stiffnessRatio = 2.5;
+    gp.contact.friction = 0.5;
+    gp.bond.modulus = 1e8;
+    gp.bond.stiffnessRatio = 2.5;
+    gp.bond.tensileStrength = 1e6;
+    gp.bond.tensileStrengthStd = 0.2e6;
+    gp.bond.cohesion = 1e6;
+    gp.bond.cohesionStd = 0.2e6;
+    gp.bond.gapTolerance = 0.05e-3;
+    gp.install.stress = 1e5;
+    gp.install.friction = 0.5;
+    GenesisReport report;
+    return generateSample(gp, report);
+}
+
+//- The sample with every centre moved by delta in a random direction
+World perturbed(const World& sample, double delta, std::uint64_t seed)
+{
+    World w(sample);
+    Random rng(seed);
+    for (std::size_t i = 0; i < w.particles().size(); ++i)
+    {
+        const Vec3 d{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)};
+        w.setPosition(std::int32_t(i), w.particles().x[i] + delta*d);
+    }
+    return w;
+}
+
+} // namespace
+
+
+TEST_CASE("decomposed: a lab test's UCS and tensile strength agree with"
+          " serial within the round-off band", "[mpi][labtest]")
+{
+    const World sample = rockSample();
+    // The band: serial runs of the sample with every centre moved by
+    // 1e-12 rMin (5e-16 m, a few ulps of a coordinate), which once bonds
+    // break spreads the results as round-off does
+    for (const LabTestType test : {LabTestType::uniaxialCompression, LabTestType::directTension})
+    {
+        LabTestParameters p;
+        p.strainRate = 2.0;
+        p.maxStrain = 0.02;
+        p.progressFraction = 0;
+        const LabTestResult serial = runLabTest(test, sample, p);
+        double band = 0;
+        for (std::uint64_t k = 1; k <= 3; ++k)
+        {
+            const LabTestResult q = runLabTest(test, perturbed(sample, 0.5e-15, k), p);
+            band = std::max(band, std::abs(q.strength - serial.strength));
+        }
+        LabTestParameters pp = p;
+        pp.communicator = demTestCommunicator;
+        const LabTestResult parallel = runLabTest(test, sample, pp);
+        const double d = std::abs(parallel.strength - serial.strength);
+        std::printf
+        (
+            "decomposed %s: serial %.9g Pa, decomposed %.9g Pa (%zu broken"
+            " against %zu), difference %.3g, round-off band %.3g (%.2g %%)\n",
+            labTestName(test), serial.strength, parallel.strength,
+            parallel.broken, serial.broken, d, band,
+            100*band/serial.strength
+        );
+        CHECK(parallel.nParticles == serial.nParticles);
+        CHECK(parallel.nBonds == serial.nBonds);
+        CHECK(serial.broken > 30);
+        // Within twice the band of three perturbed runs, and the band is
+        // round-off's: a few per cent at most
+        CHECK(d <= 2*band + 1e-9*serial.strength);
+        CHECK(band < 0.05*serial.strength);
+        if (demTestCommunicator->size() == 1)
+        {
+            CHECK(parallel.strength == serial.strength);
         }
     }
 }

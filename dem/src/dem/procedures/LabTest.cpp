@@ -202,22 +202,23 @@ public:
     :
         sign_(sign)
     {
-        const Particles& P = w.particles();
-        const std::vector<char> bonded = bondedParticles(w);
-        double n = 0;
-        for (std::size_t i = 0; i < P.size(); ++i)
+        if (w.decomposed())
         {
-            if (bonded[i])
+            // Every rank keeps every bonded particle's reference: they
+            // move between ranks while loading
+            const WorldState s = w.gatherState();
+            std::vector<char> bonded(s.particles.size(), 0);
+            for (const models::Bond& b : s.bonds)
             {
-                ref_.emplace(P.id[i], P.x[i]);
-                centre_ += P.x[i];
-                n += 1;
+                if (b.alive)
+                {
+                    bonded[b.i] = bonded[b.j] = 1;
+                }
             }
+            reference(s.particles, bonded);
+            return;
         }
-        if (n > 0)
-        {
-            centre_ *= 1.0/n;
-        }
+        reference(w.particles(), bondedParticles(w));
     }
 
     //- eps_xx = cov(X, u_x)/var(X), eps_yy likewise, times sign
@@ -226,7 +227,7 @@ public:
         const Particles& P = w.particles();
         double n = 0, sX[2] = {0, 0}, sU[2] = {0, 0}, sXX[2] = {0, 0},
                sXU[2] = {0, 0};
-        for (std::size_t i = 0; i < P.size(); ++i)
+        for (std::size_t i = 0; i < w.nOwned(); ++i)
         {
             const auto it = ref_.find(P.id[i]);
             if (it == ref_.end())
@@ -244,6 +245,22 @@ public:
                 sXU[a] += X[a]*u[a];
             }
         }
+        if (w.decomposed())
+        {
+            double sums[9] =
+            {
+                n, sX[0], sX[1], sU[0], sU[1], sXX[0], sXX[1], sXU[0], sXU[1]
+            };
+            w.sumOverRanks(sums, 9);
+            n = sums[0];
+            for (int a = 0; a < 2; ++a)
+            {
+                sX[a] = sums[1 + a];
+                sU[a] = sums[3 + a];
+                sXX[a] = sums[5 + a];
+                sXU[a] = sums[7 + a];
+            }
+        }
         // (no 0/0 here: OpenFOAM runs with FOAM_SIGFPE trapping)
         for (int a = 0; a < 2; ++a)
         {
@@ -258,6 +275,24 @@ public:
     }
 
 private:
+    void reference(const Particles& P, const std::vector<char>& bonded)
+    {
+        double n = 0;
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            if (bonded[i])
+            {
+                ref_.emplace(P.id[i], P.x[i]);
+                centre_ += P.x[i];
+                n += 1;
+            }
+        }
+        if (n > 0)
+        {
+            centre_ *= 1.0/n;
+        }
+    }
+
     double sign_;
     Vec3 centre_{0, 0, 0};
     std::unordered_map<std::int64_t, Vec3> ref_;
@@ -274,13 +309,27 @@ void load
 )
 {
     const auto say = [&](const std::string& s) { if (log) { log(s); } };
+    if (p.communicator)
+    {
+        std::array<int, 3> cells = p.cells;
+        if (cells[0] == 0 && cells[1] == 0 && cells[2] == 0)
+        {
+            cells = {p.communicator->size(), 1, 1};
+        }
+        w.decompose(p.communicator, cells);
+    }
     const LateralFit fit(w, lateralSign);
-    r.nBonds = w.nBonds();
-    r.nParticles = w.particles().size();
+    r.nBonds = w.nBondsTotal();
+    {
+        double n = double(w.nOwned());
+        w.sumOverRanks(&n, 1);
+        r.nParticles = std::size_t(n);
+    }
 
     const double t0 = w.time();
     const std::size_t nBreaks0 = w.breaks().size();
     std::size_t nCounted = nBreaks0;
+    std::size_t nTension = 0, nShear = 0;   // this rank's
     const std::uint64_t step0 = w.stepCount();
     const auto c0 = Clock::now();
 
@@ -318,9 +367,21 @@ void load
         {
             const bool tension =
                 ev[nCounted].mode == models::BreakMode::tension;
-            ++(tension ? r.tension : r.shear);
+            ++(tension ? nTension : nShear);
         }
-        r.broken = ev.size() - nBreaks0;
+        if (w.decomposed())
+        {
+            double counts[2] = {double(nTension), double(nShear)};
+            w.sumOverRanks(counts, 2);
+            r.tension = std::size_t(counts[0]);
+            r.shear = std::size_t(counts[1]);
+        }
+        else
+        {
+            r.tension = nTension;
+            r.shear = nShear;
+        }
+        r.broken = r.tension + r.shear;
 
         const double F = force();
         const double s = F/r.area;
@@ -806,16 +867,18 @@ LabTestResult directTension
         w, p, r,
         [&]()
         {
+            // (decomposed: each rank's own grip particles, summed)
             const Particles& Q = w.particles();
-            double top = 0.0, bottom = 0.0;
-            for (std::size_t i = 0; i < Q.size(); ++i)
+            double grips[2] = {0.0, 0.0};    // top, bottom
+            for (std::size_t i = 0; i < w.nOwned(); ++i)
             {
                 if (Q.fixity[i] & Fixity::fixVelocity)
                 {
-                    (Q.x[i].z > zMid ? top : bottom) += Q.f[i].z;
+                    grips[Q.x[i].z > zMid ? 0 : 1] += Q.f[i].z;
                 }
             }
-            return 0.5*(bottom - top);
+            w.sumOverRanks(grips, 2);
+            return 0.5*(grips[1] - grips[0]);
         },
         [&]() { return rate*(w.time() - t0); },
         1.0, log

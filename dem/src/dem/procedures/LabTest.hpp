@@ -71,8 +71,12 @@
 
 #include "dem/Vec3.hpp"
 
+#include "dem/parallel/Communicator.hpp"
+
+#include <array>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -128,6 +132,14 @@ struct LabTestParameters
 
     //- Progress lines at every this fraction of maxStrain (0: none)
     double progressFraction = 0.1;
+
+    // ---- decomposed loading (World::decompose) ----
+    //- Given: the loading phase runs decomposed over its ranks (the
+    //  release and the set-up before it run whole on every rank, which
+    //  all call the test alike); every rank gets the same result
+    std::shared_ptr<Communicator> communicator;
+    //- Boxes nx x ny x nz; 0 0 0: as many as ranks along x
+    std::array<int, 3> cells{0, 0, 0};
 };
 
 //- One curve row
