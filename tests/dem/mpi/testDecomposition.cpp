@@ -488,11 +488,15 @@ TEST_CASE("decomposed: a lab test's UCS and tensile strength agree with"
         p.maxStrain = 0.02;
         p.progressFraction = 0;
         const LabTestResult serial = runLabTest(test, sample, p);
-        double band = 0;
+        double band = 0, breakBand = 0;
         for (std::uint64_t k = 1; k <= 3; ++k)
         {
             const LabTestResult q = runLabTest(test, perturbed(sample, 0.5e-15, k), p);
             band = std::max(band, std::abs(q.strength - serial.strength));
+            breakBand = std::max
+            (
+                breakBand, std::abs(double(q.broken) - double(serial.broken))
+            );
         }
         LabTestParameters pp = p;
         pp.communicator = demTestCommunicator;
@@ -501,10 +505,17 @@ TEST_CASE("decomposed: a lab test's UCS and tensile strength agree with"
         std::printf
         (
             "decomposed %s: serial %.9g Pa, decomposed %.9g Pa (%zu broken"
-            " against %zu), difference %.3g, round-off band %.3g (%.2g %%)\n",
+            " against %zu, band %.0f), difference %.3g, round-off band %.3g"
+            " (%.2g %%)\n",
             labTestName(test), serial.strength, parallel.strength,
-            parallel.broken, serial.broken, d, band,
+            parallel.broken, serial.broken, breakBand, d, band,
             100*band/serial.strength
+        );
+        // The break count at the end alike: within twice its band, + 2
+        CHECK
+        (
+            std::abs(double(parallel.broken) - double(serial.broken))
+         <= 2*breakBand + 2
         );
         CHECK(parallel.nParticles == serial.nParticles);
         CHECK(parallel.nBonds == serial.nBonds);
