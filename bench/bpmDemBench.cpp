@@ -14,6 +14,12 @@
 //            is rebuilt every few tens of steps.
 // The last line is `particle-steps/s: <value>`.
 //
+// -servo P: bonded, the four lateral walls servo to the confining stress
+// P [Pa] (PFC's servo, reduced over the ranks when decomposed) while the
+// top platen moves in. -write FILE: the state file at the end (collective
+// when decomposed: gathered, written by rank 0), with its size and time.
+// Both print the memory high-water mark of each process (VmHWM).
+//
 // -parallel (built with MPI: mpirun -np P bpmDemBench -parallel ...): the
 // same sample decomposed over the P ranks (dem::World::decompose, P boxes
 // along x, or -cells NXxNYxNZ); the figures are the whole run's, summed
@@ -22,6 +28,11 @@
 // waiting included) and the ghosts per rank.
 #include "dem/procedures/Packing.hpp"
 #include "dem/World.hpp"
+#include "dem/io/StateFile.hpp"
+
+#include <sys/stat.h>
+
+#include <fstream>
 #ifdef BPMFOAM_MPI
 #include "dem/parallel/MpiCommunicator.hpp"
 #endif
@@ -42,7 +53,7 @@ void usage()
         stderr,
         "Usage: bpmDemBench -case bonded|flatJoint|granular -n N -ratio R"
         " -steps S [-seed K] [-skin S] [-elements NrxNa]"
-        " [-parallel [-cells NXxNYxNZ]]\n"
+        " [-servo P] [-write FILE] [-parallel [-cells NXxNYxNZ]]\n"
     );
     std::exit(1);
 }
@@ -79,6 +90,8 @@ int main(int argc, char** argv)
     unsigned long seed = 1;
     double skinFactor = 0.0;   // skin in units of rMin; 0: library default
     int nRadial = 2, nAngular = 4;
+    double servo = 0.0;
+    std::string writePath;
     for (int a = 1; a < argc; ++a)
     {
         const std::string k = argv[a];
@@ -92,6 +105,8 @@ int main(int argc, char** argv)
         else if (k == "-steps") { steps = std::atol(val); }
         else if (k == "-seed") { seed = std::strtoul(val, nullptr, 10); }
         else if (k == "-skin") { skinFactor = std::atof(val); }
+        else if (k == "-servo") { servo = std::atof(val); }
+        else if (k == "-write") { writePath = val; }
         else if (k == "-cells")
         {
             if (std::sscanf(val, "%dx%dx%d", &cells[0], &cells[1], &cells[2]) != 3)
@@ -169,6 +184,18 @@ int main(int argc, char** argv)
         dem::Wall& top = world.wall(dem::BoxWall::zMax);
         top.motion = dem::Wall::Motion::velocity;
         top.velocity = {0, 0, -1e-3*L/(double(steps)*dt)};
+        if (servo > 0)
+        {
+            for (const dem::BoxWall k :
+                 {dem::BoxWall::xMin, dem::BoxWall::xMax,
+                  dem::BoxWall::yMin, dem::BoxWall::yMax})
+            {
+                dem::Wall& w = world.wall(k);
+                w.motion = dem::Wall::Motion::servo;
+                w.targetStress = servo;
+                w.maxSpeed = 0.1*L/(double(steps)*dt);
+            }
+        }
     }
     else
     {
@@ -227,6 +254,43 @@ int main(int argc, char** argv)
         shares[1] /= nRanks;
     }
 #endif
+    double writeSeconds = 0.0, fileBytes = 0.0;
+    if (!writePath.empty())
+    {
+        const auto w0 = std::chrono::steady_clock::now();
+        dem::io::writeState(world, writePath);
+        writeSeconds = std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - w0
+        ).count();
+        if (master)
+        {
+            struct stat info;
+            if (::stat(writePath.c_str(), &info) == 0)
+            {
+                fileBytes = double(info.st_size);
+            }
+        }
+    }
+    // Memory high-water mark of this process [kB], the largest over ranks
+    double hwm = 0.0;
+    {
+        std::ifstream status("/proc/self/status");
+        std::string line;
+        while (std::getline(status, line))
+        {
+            if (line.rfind("VmHWM:", 0) == 0)
+            {
+                hwm = std::atof(line.c_str() + 6);
+            }
+        }
+    }
+#ifdef BPMFOAM_MPI
+    if (comm)
+    {
+        comm->max(&hwm, 1);
+    }
+#endif
     if (!master)
     {
 #ifdef BPMFOAM_MPI
@@ -264,6 +328,18 @@ int main(int argc, char** argv)
     if (nRanks > 1)
     {
         std::printf("communication share:   %.1f %%\n", 100.0*shares[1]);
+    }
+    if (servo > 0)
+    {
+        std::printf("lateral wall stress:   %.4g Pa (target %.4g)\n",
+            world.walls()[0].stress, servo);
+    }
+    std::printf("time per step:         %.4g s\n", t/double(steps));
+    std::printf("memory high-water:     %.0f MiB per process\n", hwm/1024.0);
+    if (!writePath.empty())
+    {
+        std::printf("state file:            %s, %.1f MiB in %.2f s\n",
+            writePath.c_str(), fileBytes/1048576.0, writeSeconds);
     }
     std::printf("particle-steps/s: %.4g\n", double(n)*double(steps)/t);
 #ifdef BPMFOAM_MPI
