@@ -22,7 +22,8 @@
 //
 // -parallel (built with MPI: mpirun -np P bpmDemBench -parallel ...): the
 // same sample decomposed over the P ranks (dem::World::decompose, P boxes
-// along x, or -cells NXxNYxNZ); the figures are the whole run's, summed
+// along x, or -cells NXxNYxNZ; -balance: planes at the particles'
+// quantiles instead of equal boxes); the figures are the whole run's, summed
 // over the ranks (particle-steps/s: all particles' steps over the slowest
 // rank's time), with the communication share (exchanges and reductions,
 // waiting included) and the ghosts per rank.
@@ -53,7 +54,7 @@ void usage()
         stderr,
         "Usage: bpmDemBench -case bonded|flatJoint|granular -n N -ratio R"
         " -steps S [-seed K] [-skin S] [-elements NrxNa]"
-        " [-servo P] [-write FILE] [-parallel [-cells NXxNYxNZ]]\n"
+        " [-servo P] [-write FILE] [-parallel [-cells NXxNYxNZ] [-balance]]\n"
     );
     std::exit(1);
 }
@@ -61,11 +62,12 @@ void usage()
 
 int main(int argc, char** argv)
 {
-    bool parallel = false;
+    bool parallel = false, balance = false;
     std::array<int, 3> cells{0, 0, 0};
     for (int a = 1; a < argc; ++a)
     {
         parallel = parallel || std::string(argv[a]) == "-parallel";
+        balance = balance || std::string(argv[a]) == "-balance";
     }
 #ifdef BPMFOAM_MPI
     std::shared_ptr<dem::MpiCommunicator> comm;
@@ -96,7 +98,7 @@ int main(int argc, char** argv)
     {
         const std::string k = argv[a];
         if (k == "-help" || k == "--help") { usage(); }
-        if (k == "-parallel") { continue; }
+        if (k == "-parallel" || k == "-balance") { continue; }
         if (a + 1 >= argc) { usage(); }
         const char* val = argv[++a];
         if (k == "-case") { mode = val; }
@@ -216,7 +218,7 @@ int main(int argc, char** argv)
         {
             cells = {comm->size(), 1, 1};
         }
-        world.decompose(comm, cells);
+        world.decompose(comm, cells, 0.0, balance);
     }
 #endif
     world.step();

@@ -216,14 +216,18 @@ public:
     //  is its own, with their history; a particle that changes box moves
     //  at the next rebuild with those pairs and bonds. A step is then
     //  collective. shell: the ghost shell's width [m]; 0: 2 rMax + skin +
-    //  the bond's gap tolerance. Throws std::invalid_argument when the
+    //  the bond's gap tolerance. balanced: the planes between the boxes at
+    //  the particles' quantiles along each axis, so that each slab holds
+    //  as many particles (e.g. a sample refined around a bore), instead of
+    //  equal boxes. Throws std::invalid_argument when the
     //  cells are not as many as the ranks or a box is thinner than the
     //  shell.
     void decompose
     (
         std::shared_ptr<Communicator> comm,
         const std::array<int, 3>& cells,
-        double shell = 0.0
+        double shell = 0.0,
+        bool balanced = false
     );
     //- The same over given boxes (d.cells: as many as ranks)
     void decompose

@@ -92,7 +92,8 @@ void World::decompose
 (
     std::shared_ptr<Communicator> comm,
     const std::array<int, 3>& cells,
-    double shell
+    double shell,
+    bool balanced
 )
 {
     // The particles' bounding box, widened by the largest radius (so that
@@ -100,6 +101,18 @@ void World::decompose
     Decomposition d;
     d.cells = cells;
     const std::size_t n = p_.size();
+    if (balanced && cells[0] > 0 && cells[1] > 0 && cells[2] > 0)
+    {
+        for (int a = 0; a < 3; ++a)
+        {
+            std::vector<double> xa(n);
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                xa[i] = Decomposition::component(p_.x[i], a);
+            }
+            d.cuts[std::size_t(a)] = Decomposition::balancedCuts(std::move(xa), cells[a]);
+        }
+    }
     if (n)
     {
         d.lo = d.hi = p_.x[0];
@@ -150,6 +163,25 @@ void World::decompose
     if (!(d.hi.x > d.lo.x) || !(d.hi.y > d.lo.y) || !(d.hi.z > d.lo.z))
     {
         throw std::invalid_argument("dem::World::decompose: an empty box");
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+        const std::vector<double>& c = d.cuts[std::size_t(a)];
+        bool ok = c.empty() || int(c.size()) == cells[a] - 1;
+        for (std::size_t k = 0; ok && k < c.size(); ++k)
+        {
+            ok = c[k] > (k ? c[k - 1] : Decomposition::component(d.lo, a))
+              && c[k] < Decomposition::component(d.hi, a);
+        }
+        if (!ok)
+        {
+            throw std::invalid_argument
+            (
+                "dem::World::decompose: the planes along axis "
+              + std::to_string(a) + " are not " + std::to_string(cells[a] - 1)
+              + " increasing positions inside the box"
+            );
+        }
     }
     const std::size_t n = p_.size();
     double rMin = 1.0, rMax = 1.0;

@@ -530,3 +530,71 @@ TEST_CASE("decomposed: a lab test's UCS and tensile strength agree with"
         }
     }
 }
+
+
+TEST_CASE("decomposed: balanced planes give each rank as many particles of"
+          " an uneven sample, with the same response", "[mpi]")
+{
+    // A sample twice as dense in its lower x half: the finer particles
+    const Packing coarse = box(800, 12);
+    PackingParameters pp;
+    pp.lo = Vec3{coarse.lo.x - 0.5*(coarse.hi.x - coarse.lo.x), coarse.lo.y, coarse.lo.z};
+    pp.hi = Vec3{coarse.lo.x, coarse.hi.y, coarse.hi.z};
+    pp.rMin = 0.35e-3;
+    pp.rMax = 0.7e-3;
+    pp.porosity = 0.4;
+    pp.modulus = 1e8;
+    pp.seed = 13;
+    pp.relaxSteps = 300;
+    const Packing fine = packBox(pp);
+    Packing pk = coarse;
+    pk.lo = pp.lo;
+    for (std::size_t i = 0; i < fine.x.size(); ++i)
+    {
+        pk.x.push_back(fine.x[i]);
+        pk.radius.push_back(fine.radius[i]);
+    }
+    World serial = bondedBox(pk, false, 5);
+    serial.removeWalls();
+    Random rng(3);
+    for (std::size_t i = 0; i < serial.particles().size(); ++i)
+    {
+        serial.setVelocity
+        (
+            std::int32_t(i),
+            {rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01), rng.uniform(-0.01, 0.01)}
+        );
+    }
+    World equal = serial;
+    World balanced = serial;
+    equal.decompose(demTestCommunicator, along(0));
+    balanced.decompose(demTestCommunicator, along(0), 0.0, true);
+    serial.initialise();
+    equal.initialise();
+    balanced.initialise();
+    double counts[2] = {double(equal.nOwned()), double(balanced.nOwned())};
+    double most[2] = {counts[0], counts[1]};
+    demTestCommunicator->max(most, 2);
+    serial.run(400);
+    balanced.run(400);
+    const Difference d = compare
+    (
+        serial.gatherParticles(), balanced.gatherParticles(), 0.35e-3
+    );
+    const double n = double(serial.particles().size());
+    const int ranks = demTestCommunicator->size();
+    std::printf
+    (
+        "decomposed uneven sample, %.0f particles: largest rank %.0f (equal"
+        " boxes), %.0f (balanced); balanced x %.2e f %.2e\n",
+        n, most[0], most[1], d.x, d.f
+    );
+    // Balanced: within 1 % of n/ranks (plus one for the rounding)
+    CHECK(most[1] <= n/ranks*1.01 + 1);
+    if (ranks > 1)
+    {
+        CHECK(most[0] > n/ranks*1.1);
+    }
+    CHECK(d.x < 1e-9);
+    CHECK(d.f < 1e-9);
+}

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace dem
 {
@@ -19,14 +20,50 @@ struct Decomposition
 {
     Vec3 lo{0, 0, 0}, hi{1, 1, 1};
     std::array<int, 3> cells{1, 1, 1};
+    //- Optional: the interior planes along each axis (cells[a] - 1 of
+    //  them, increasing, inside (lo, hi)); empty: equal boxes
+    std::array<std::vector<double>, 3> cuts;
 
     int nDomains() const { return cells[0]*cells[1]*cells[2]; }
+
+    //- The lower plane of grid slab c along axis a (c = cells[a]: hi)
+    double plane(int a, int c) const
+    {
+        if (c <= 0)
+        {
+            return component(lo, a);
+        }
+        if (c >= cells[a])
+        {
+            return component(hi, a);
+        }
+        if (!cuts[a].empty())
+        {
+            return cuts[a][std::size_t(c - 1)];
+        }
+        const double l = component(lo, a), h = component(hi, a);
+        return l + (h - l)*c/cells[a];
+    }
 
     //- The grid index of position x along axis a (clamped into the grid)
     int cell(const Vec3& x, int a) const
     {
+        const double xa = component(x, a);
+        if (!cuts[a].empty())
+        {
+            // NaN (the rebuild then stops the run) goes to slab 0
+            if (!(xa >= cuts[a].front()))
+            {
+                return 0;
+            }
+            return int
+            (
+                std::upper_bound(cuts[a].begin(), cuts[a].end(), xa)
+              - cuts[a].begin()
+            );
+        }
         const double l = component(lo, a), h = component(hi, a);
-        const double c = std::floor((component(x, a) - l)/(h - l)*cells[a]);
+        const double c = std::floor((xa - l)/(h - l)*cells[a]);
         if (!(c >= 0))
         {
             return 0;   // below, or NaN (the rebuild then stops the run)
@@ -47,12 +84,10 @@ struct Decomposition
         double d2 = 0.0;
         for (int a = 0; a < 3; ++a)
         {
-            const double l = component(lo, a), h = component(hi, a);
-            const double w = (h - l)/cells[a];
             const double bLo = c[a] == 0
-                ? -std::numeric_limits<double>::infinity() : l + c[a]*w;
+                ? -std::numeric_limits<double>::infinity() : plane(a, c[a]);
             const double bHi = c[a] == cells[a] - 1
-                ? std::numeric_limits<double>::infinity() : l + (c[a] + 1)*w;
+                ? std::numeric_limits<double>::infinity() : plane(a, c[a] + 1);
             const double xa = component(x, a);
             const double d = std::max({0.0, bLo - xa, xa - bHi});
             d2 += d*d;
@@ -60,19 +95,43 @@ struct Decomposition
         return d2;
     }
 
-    //- The width of the thinnest box along a divided axis (infinity when
-    //  nothing is divided)
+    //- The width of the thinnest box along a divided axis, within [lo, hi]
+    //  (infinity when nothing is divided)
     double thinnest() const
     {
         double w = std::numeric_limits<double>::infinity();
         for (int a = 0; a < 3; ++a)
         {
-            if (cells[a] > 1)
+            for (int c = 0; cells[a] > 1 && c < cells[a]; ++c)
             {
-                w = std::min(w, (component(hi, a) - component(lo, a))/cells[a]);
+                w = std::min(w, plane(a, c + 1) - plane(a, c));
             }
         }
         return w;
+    }
+
+    //- Planes that give each slab along axis a the same number of the
+    //  centres x (a balanced decomposition of a sample whose particles are
+    //  not spread evenly, e.g. refined around a bore). Each axis is cut
+    //  on its own, so the boxes of a grid divided along several axes are
+    //  balanced slab by slab, not box by box.
+    static std::vector<double> balancedCuts
+    (
+        std::vector<double> x, int cells
+    )
+    {
+        std::vector<double> cuts;
+        if (cells < 2 || x.empty())
+        {
+            return cuts;
+        }
+        std::sort(x.begin(), x.end());
+        for (int c = 1; c < cells; ++c)
+        {
+            const std::size_t k = x.size()*std::size_t(c)/std::size_t(cells);
+            cuts.push_back(0.5*(x[k - (k > 0 ? 1 : 0)] + x[k]));
+        }
+        return cuts;
     }
 
     static double component(const Vec3& v, int a)
