@@ -747,24 +747,16 @@ void World::rebuild()
     }
     if (anyRank(bad != std::size_t(-1)))
     {
-        if (bad == std::size_t(-1))
-        {
-            throw std::runtime_error
-            (
-                "dem::World: a particle of another rank has a non-finite"
-                " position or velocity at t = " + std::to_string(time_) + " s"
-            );
-        }
-        {
-            const std::size_t i = bad;
-            throw std::runtime_error
-            (
-                "dem::World: particle id " + std::to_string(p_.id[i])
-              + " has a non-finite position or velocity at t = "
-              + std::to_string(time_) + " s (time step too large for the"
-                " stiffness, or a non-finite external force)"
-            );
-        }
+        throw std::runtime_error
+        (
+            bad == std::size_t(-1)
+          ? "dem::World: a particle of another rank has a non-finite"
+            " position or velocity at t = " + std::to_string(time_) + " s"
+          : "dem::World: particle id " + std::to_string(p_.id[bad])
+          + " has a non-finite position or velocity at t = "
+          + std::to_string(time_) + " s (time step too large for the"
+            " stiffness, or a non-finite external force)"
+        );
     }
 
     bonds_.compact();
@@ -963,14 +955,7 @@ void World::wallForces(double dt)
                 {W.force.x, W.force.y, W.force.z, W.normalForce, W.stiffness}
             );
         }
-        {
-            const auto t0 = std::chrono::steady_clock::now();
-            comm_->sum(sums.data(), sums.size());
-            stats_.communicationSeconds += std::chrono::duration<double>
-            (
-                std::chrono::steady_clock::now() - t0
-            ).count();
-        }
+        sumOverRanks(sums.data(), sums.size());
         for (std::size_t k = 0; k < walls_.size(); ++k)
         {
             Wall& W = walls_[k];
@@ -1006,25 +991,25 @@ void World::step()
     // PFC's cycle: law of motion with the forces of the last evaluation, then
     // neighbours and force-displacement at the new positions, so that every
     // incremental displacement (v dt) is the one the positions just made.
-    if (comm_ ? anyRank(!valid_) : !valid_)
+    if (anyRank(!valid_))
     {
         initialise();
     }
     const double dt = dt_;
     integrate(dt);
     time_ += dt;
-    if (comm_)
-    {
-        updateGhosts();
-    }
     // Written so that a NaN displacement also triggers the rebuild, whose
     // finiteness check then stops the run
     const double dMax = std::sqrt(maxDisplacement2_);
     const bool moved =
         !(2.0*dMax < skin_) || !(dMax + wallDisplacement_ < skin_);
-    if (comm_ ? anyRank(moved) : moved)
+    if (anyRank(moved))
     {
-        rebuild();
+        rebuild();   // decomposed: sends the ghosts afresh
+    }
+    else if (comm_)
+    {
+        updateGhosts();
     }
     computeForces(dt);
     wallForces(dt);

@@ -65,6 +65,145 @@ void unpackParticle(ByteReader& r, Particles& p)
     );
 }
 
+//- The owners' values of arrays... copied to their ghosts: sent[s] lists
+//  the own particles that are ghosts on rank s, ghosts from rank r are
+//  [begin[r], begin[r + 1])
+template<class... T>
+void forwardToGhosts
+(
+    Communicator& comm,
+    const std::vector<std::vector<std::int32_t>>& sent,
+    const std::vector<std::size_t>& begin,
+    std::vector<std::vector<char>>& send,
+    std::vector<std::vector<char>>& recv,
+    std::vector<T>&... arrays
+)
+{
+    const std::size_t nRanks = sent.size();
+    constexpr std::size_t bytes = (sizeof(T) + ...);
+    for (std::size_t s = 0; s < nRanks; ++s)
+    {
+        send[s].clear();
+        ByteWriter w(send[s]);
+        for (const std::int32_t i : sent[s])
+        {
+            (w.put(arrays[i]), ...);
+        }
+        recv[s].resize((begin[s + 1] - begin[s])*bytes);
+    }
+    comm.exchangeKnown(send, recv);
+    for (std::size_t r = 0; r < nRanks; ++r)
+    {
+        ByteReader rd(recv[r]);
+        for (std::size_t i = begin[r]; i < begin[r + 1]; ++i)
+        {
+            ((arrays[i] = rd.template get<T>()), ...);
+        }
+    }
+}
+
+//- The ghosts' values of arrays... added to their owners' (the reverse of
+//  forwardToGhosts)
+template<class... T>
+void addToOwners
+(
+    Communicator& comm,
+    const std::vector<std::vector<std::int32_t>>& sent,
+    const std::vector<std::size_t>& begin,
+    std::vector<std::vector<char>>& send,
+    std::vector<std::vector<char>>& recv,
+    std::vector<T>&... arrays
+)
+{
+    const std::size_t nRanks = sent.size();
+    constexpr std::size_t bytes = (sizeof(T) + ...);
+    for (std::size_t r = 0; r < nRanks; ++r)
+    {
+        send[r].clear();
+        ByteWriter w(send[r]);
+        for (std::size_t i = begin[r]; i < begin[r + 1]; ++i)
+        {
+            (w.put(arrays[i]), ...);
+        }
+        recv[r].resize(sent[r].size()*bytes);
+    }
+    comm.exchangeKnown(send, recv);
+    for (std::size_t s = 0; s < nRanks; ++s)
+    {
+        ByteReader rd(recv[s]);
+        for (const std::int32_t i : sent[s])
+        {
+            ((arrays[i] += rd.template get<T>()), ...);
+        }
+    }
+}
+
+//- Pairs, bonds and wall contacts keyed by particle ids: how rows travel
+//  between ranks (migration, gatherState). put*: one row into a message;
+//  get*: one row out of it, appended here.
+struct IdRows
+{
+    struct PairRow { std::int64_t a, b; Vec3 fs, rolling; };
+    struct BondRow { std::int64_t a, b; };
+    struct WallRow { std::int64_t p; std::int32_t wall; Vec3 fs; };
+
+    std::size_t ne = 0;     //!< flat-joint elements per bond (0: none)
+    std::vector<PairRow> pairs;
+    std::vector<BondRow> bondIds;
+    std::vector<models::Bond> bonds;
+    std::vector<models::FlatJointFace> faces;
+    std::vector<models::ElementState> elements;
+    std::vector<WallRow> walls;
+
+    static void putPair
+    (
+        ByteWriter& w, std::int64_t a, std::int64_t b, const Vec3& fs,
+        const Vec3& rolling
+    )
+    {
+        w.put(PairRow{a, b, fs, rolling});
+    }
+    //- faces: the store's (empty with parallel bonds), row r
+    static void putBond
+    (
+        ByteWriter& w, std::int64_t a, std::int64_t b, const BondStore& store,
+        std::size_t r
+    )
+    {
+        w.put(BondRow{a, b});
+        w.put(store.rows()[r]);
+        const std::size_t ne = std::size_t(store.nElements());
+        if (ne)
+        {
+            w.put(store.faces()[r]);
+            for (std::size_t k = 0; k < ne; ++k)
+            {
+                w.put(store.elements()[r*ne + k]);
+            }
+        }
+    }
+    static void putWall(ByteWriter& w, std::int64_t p, const WallPair& c)
+    {
+        w.put(WallRow{p, c.wall, c.fs});
+    }
+
+    void getPair(ByteReader& rd) { pairs.push_back(rd.get<PairRow>()); }
+    void getBond(ByteReader& rd)
+    {
+        bondIds.push_back(rd.get<BondRow>());
+        bonds.push_back(rd.get<models::Bond>());
+        if (ne)
+        {
+            faces.push_back(rd.get<models::FlatJointFace>());
+            for (std::size_t k = 0; k < ne; ++k)
+            {
+                elements.push_back(rd.get<models::ElementState>());
+            }
+        }
+    }
+    void getWall(ByteReader& rd) { walls.push_back(rd.get<WallRow>()); }
+};
+
 //- The rows of one message: what migrates with a particle
 struct Outgoing
 {
@@ -108,7 +247,7 @@ void World::decompose
             std::vector<double> xa(n);
             for (std::size_t i = 0; i < n; ++i)
             {
-                xa[i] = Decomposition::component(p_.x[i], a);
+                xa[i] = p_.x[i][a];
             }
             d.cuts[std::size_t(a)] = Decomposition::balancedCuts(std::move(xa), cells[a]);
         }
@@ -170,8 +309,8 @@ void World::decompose
         bool ok = c.empty() || int(c.size()) == cells[a] - 1;
         for (std::size_t k = 0; ok && k < c.size(); ++k)
         {
-            ok = c[k] > (k ? c[k - 1] : Decomposition::component(d.lo, a))
-              && c[k] < Decomposition::component(d.hi, a);
+            ok = c[k] > (k ? c[k - 1] : d.lo[a])
+              && c[k] < d.hi[a];
         }
         if (!ok)
         {
@@ -263,10 +402,11 @@ void World::redistribute(bool replicated)
             {
                 Outgoing& o = out[std::size_t(dest[a])];
                 ByteWriter w(o.pairs);
-                w.put(oldId[pr[q].i]);
-                w.put(oldId[pr[q].j]);
-                w.put(pr[q].fs);
-                w.put(rolling ? pairs_.rolling()[q] : Vec3{0, 0, 0});
+                IdRows::putPair
+                (
+                    w, oldId[pr[q].i], oldId[pr[q].j], pr[q].fs,
+                    rolling ? pairs_.rolling()[q] : Vec3{0, 0, 0}
+                );
                 ++o.nPairs;
             }
         }
@@ -278,17 +418,7 @@ void World::redistribute(bool replicated)
             {
                 Outgoing& o = out[std::size_t(dest[a])];
                 ByteWriter w(o.bonds);
-                w.put(oldId[br[r].i]);
-                w.put(oldId[br[r].j]);
-                w.put(br[r]);
-                if (ne)
-                {
-                    w.put(bonds_.faces()[r]);
-                    for (std::size_t k = 0; k < ne; ++k)
-                    {
-                        w.put(bonds_.elements()[r*ne + k]);
-                    }
-                }
+                IdRows::putBond(w, oldId[br[r].i], oldId[br[r].j], bonds_, r);
                 ++o.nBonds;
             }
         }
@@ -299,9 +429,7 @@ void World::redistribute(bool replicated)
             {
                 Outgoing& o = out[std::size_t(dest[a])];
                 ByteWriter w(o.wallPairs);
-                w.put(oldId[a]);
-                w.put(c.wall);
-                w.put(c.fs);
+                IdRows::putWall(w, oldId[a], c);
                 ++o.nWallPairs;
             }
         }
@@ -350,23 +478,8 @@ void World::redistribute(bool replicated)
         );
         nOwned_ = k;
     }
-    struct Arrived
-    {
-        std::int64_t a, b;
-        Vec3 fs, rolling;
-    };
-    std::vector<Arrived> arrivedPairs;
-    std::vector<std::pair<std::int64_t, std::int64_t>> arrivedBondIds;
-    std::vector<models::Bond> arrivedBonds;
-    std::vector<models::FlatJointFace> arrivedFaces;
-    std::vector<models::ElementState> arrivedElements;
-    struct ArrivedWall
-    {
-        std::int64_t p;
-        std::int32_t wall;
-        Vec3 fs;
-    };
-    std::vector<ArrivedWall> arrivedWalls;
+    IdRows arrived;
+    arrived.ne = ne;
     for (int r = 0; r < nRanks; ++r)
     {
         ByteReader rd(recvBuffers_[std::size_t(r)]);
@@ -380,35 +493,15 @@ void World::redistribute(bool replicated)
         }
         for (std::uint64_t k = 0; k < nq; ++k)
         {
-            Arrived c;
-            c.a = rd.get<std::int64_t>();
-            c.b = rd.get<std::int64_t>();
-            c.fs = rd.get<Vec3>();
-            c.rolling = rd.get<Vec3>();
-            arrivedPairs.push_back(c);
+            arrived.getPair(rd);
         }
         for (std::uint64_t k = 0; k < nb; ++k)
         {
-            const auto a = rd.get<std::int64_t>();
-            const auto b = rd.get<std::int64_t>();
-            arrivedBondIds.emplace_back(a, b);
-            arrivedBonds.push_back(rd.get<models::Bond>());
-            if (ne)
-            {
-                arrivedFaces.push_back(rd.get<models::FlatJointFace>());
-                for (std::size_t e = 0; e < ne; ++e)
-                {
-                    arrivedElements.push_back(rd.get<models::ElementState>());
-                }
-            }
+            arrived.getBond(rd);
         }
         for (std::uint64_t k = 0; k < nw; ++k)
         {
-            ArrivedWall c;
-            c.p = rd.get<std::int64_t>();
-            c.wall = rd.get<std::int32_t>();
-            c.fs = rd.get<Vec3>();
-            arrivedWalls.push_back(c);
+            arrived.getWall(rd);
         }
     }
     nOwned_ = p_.size();
@@ -501,7 +594,7 @@ void World::redistribute(bool replicated)
         const std::vector<Pair>& pr = pairs_.rows();
         std::vector<Pair> rows;
         std::vector<Vec3> roll;
-        rows.reserve(pr.size() + arrivedPairs.size());
+        rows.reserve(pr.size() + arrived.pairs.size());
         if (rolling)
         {
             roll.reserve(rows.capacity());
@@ -527,7 +620,7 @@ void World::redistribute(bool replicated)
                 roll.push_back(pairs_.rolling()[q]);
             }
         }
-        for (const Arrived& c : arrivedPairs)
+        for (const IdRows::PairRow& c : arrived.pairs)
         {
             const std::int32_t a = indexOfId(c.a), b = indexOfId(c.b);
             if (a < 0 || b < 0 || !ownRow(a, b))
@@ -554,7 +647,7 @@ void World::redistribute(bool replicated)
         std::vector<models::FlatJointFace> faces;
         std::vector<models::ElementState> elements;
         std::size_t nIntact = 0;
-        rows.reserve(br.size() + arrivedBonds.size());
+        rows.reserve(br.size() + arrived.bonds.size());
         if (ne)
         {
             faces.reserve(rows.capacity());
@@ -596,9 +689,9 @@ void World::redistribute(bool replicated)
                 ne ? &bonds_.elements()[r*ne] : nullptr
             );
         }
-        for (std::size_t k = 0; k < arrivedBonds.size(); ++k)
+        for (std::size_t k = 0; k < arrived.bonds.size(); ++k)
         {
-            const auto [ia, ib] = arrivedBondIds[k];
+            const std::int64_t ia = arrived.bondIds[k].a, ib = arrived.bondIds[k].b;
             const std::int32_t a = indexOfId(ia), b = indexOfId(ib);
             if (a < 0 || b < 0 || !ownRow(a, b))
             {
@@ -606,9 +699,9 @@ void World::redistribute(bool replicated)
             }
             add
             (
-                arrivedBonds[k], a, b,
-                ne ? &arrivedFaces[k] : nullptr,
-                ne ? &arrivedElements[k*ne] : nullptr
+                arrived.bonds[k], a, b,
+                ne ? &arrived.faces[k] : nullptr,
+                ne ? &arrived.elements[k*ne] : nullptr
             );
         }
         bonds_.assign(std::move(rows), nIntact, std::move(faces), std::move(elements));
@@ -624,7 +717,7 @@ void World::redistribute(bool replicated)
                 wp.push_back(WallPair{a, c.wall, c.fs});
             }
         }
-        for (const ArrivedWall& c : arrivedWalls)
+        for (const IdRows::WallRow& c : arrived.walls)
         {
             wp.push_back(WallPair{indexOfId(c.p), c.wall, c.fs});
         }
@@ -652,162 +745,54 @@ void World::redistribute(bool replicated)
 void World::updateGhosts()
 {
     const Stopwatch clock(stats_.communicationSeconds);
-    const int nRanks = comm_->size();
-    for (int s = 0; s < nRanks; ++s)
-    {
-        std::vector<char>& b = sendBuffers_[std::size_t(s)];
-        b.clear();
-        ByteWriter w(b);
-        for (const std::int32_t i : ghostSend_[std::size_t(s)])
-        {
-            w.put(p_.x[i]);
-            w.put(p_.v[i]);
-            w.put(p_.w[i]);
-        }
-    }
-    for (int r = 0; r < nRanks; ++r)
-    {
-        recvBuffers_[std::size_t(r)].resize
-        (
-            (ghostBegin_[r + 1] - ghostBegin_[r])*3*sizeof(Vec3)
-        );
-    }
-    comm_->exchangeKnown(sendBuffers_, recvBuffers_);
-    for (int r = 0; r < nRanks; ++r)
-    {
-        ByteReader rd(recvBuffers_[std::size_t(r)]);
-        for (std::size_t i = ghostBegin_[r]; i < ghostBegin_[r + 1]; ++i)
-        {
-            p_.x[i] = rd.get<Vec3>();
-            p_.v[i] = rd.get<Vec3>();
-            p_.w[i] = rd.get<Vec3>();
-        }
-    }
+    forwardToGhosts(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, p_.x, p_.v, p_.w);
 }
 
 
 void World::addGhostValues(std::vector<double>& a)
 {
     const Stopwatch clock(stats_.communicationSeconds);
-    const int nRanks = comm_->size();
-    for (int r = 0; r < nRanks; ++r)
-    {
-        std::vector<char>& b = sendBuffers_[std::size_t(r)];
-        b.clear();
-        ByteWriter w(b);
-        for (std::size_t i = ghostBegin_[r]; i < ghostBegin_[r + 1]; ++i)
-        {
-            w.put(a[i]);
-        }
-    }
-    for (int s = 0; s < nRanks; ++s)
-    {
-        recvBuffers_[std::size_t(s)].resize(ghostSend_[std::size_t(s)].size()*sizeof(double));
-    }
-    comm_->exchangeKnown(sendBuffers_, recvBuffers_);
-    for (int s = 0; s < nRanks; ++s)
-    {
-        ByteReader rd(recvBuffers_[std::size_t(s)]);
-        for (const std::int32_t i : ghostSend_[std::size_t(s)])
-        {
-            a[i] += rd.get<double>();
-        }
-    }
+    addToOwners(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a);
 }
 
 
 void World::addGhostValues(std::vector<Vec3>& a)
 {
     const Stopwatch clock(stats_.communicationSeconds);
-    const int nRanks = comm_->size();
-    for (int r = 0; r < nRanks; ++r)
-    {
-        std::vector<char>& b = sendBuffers_[std::size_t(r)];
-        b.clear();
-        ByteWriter w(b);
-        for (std::size_t i = ghostBegin_[r]; i < ghostBegin_[r + 1]; ++i)
-        {
-            w.put(a[i]);
-        }
-    }
-    for (int s = 0; s < nRanks; ++s)
-    {
-        recvBuffers_[std::size_t(s)].resize(ghostSend_[std::size_t(s)].size()*sizeof(Vec3));
-    }
-    comm_->exchangeKnown(sendBuffers_, recvBuffers_);
-    for (int s = 0; s < nRanks; ++s)
-    {
-        ByteReader rd(recvBuffers_[std::size_t(s)]);
-        for (const std::int32_t i : ghostSend_[std::size_t(s)])
-        {
-            a[i] += rd.get<Vec3>();
-        }
-    }
+    addToOwners(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a);
 }
 
 
 void World::addGhostForces()
 {
-    const Stopwatch clock(stats_.communicationSeconds);
     // Force and moment in one message
-    const int nRanks = comm_->size();
-    for (int r = 0; r < nRanks; ++r)
-    {
-        std::vector<char>& b = sendBuffers_[std::size_t(r)];
-        b.clear();
-        ByteWriter w(b);
-        for (std::size_t i = ghostBegin_[r]; i < ghostBegin_[r + 1]; ++i)
-        {
-            w.put(p_.f[i]);
-            w.put(p_.m[i]);
-        }
-    }
-    for (int s = 0; s < nRanks; ++s)
-    {
-        recvBuffers_[std::size_t(s)].resize(ghostSend_[std::size_t(s)].size()*2*sizeof(Vec3));
-    }
-    comm_->exchangeKnown(sendBuffers_, recvBuffers_);
-    for (int s = 0; s < nRanks; ++s)
-    {
-        ByteReader rd(recvBuffers_[std::size_t(s)]);
-        for (const std::int32_t i : ghostSend_[std::size_t(s)])
-        {
-            p_.f[i] += rd.get<Vec3>();
-            p_.m[i] += rd.get<Vec3>();
-        }
-    }
+    const Stopwatch clock(stats_.communicationSeconds);
+    addToOwners(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, p_.f, p_.m);
 }
 
 
 Particles World::gatherParticles() const
 {
+    Particles all;
     if (!comm_)
     {
-        Particles all = p_;
-        std::vector<std::int32_t> order(all.size());
-        std::iota(order.begin(), order.end(), 0);
-        std::sort
-        (
-            order.begin(), order.end(),
-            [&](std::int32_t a, std::int32_t b) { return all.id[a] < all.id[b]; }
-        );
-        all.forEachArray([&](const char*, auto& a) { permute(a, order); });
-        return all;
+        all = p_;
     }
-    std::vector<char> mine;
-    ByteWriter w(mine);
-    for (std::size_t i = 0; i < nOwned_; ++i)
+    else
     {
-        packParticle(w, p_, i);
-    }
-    const std::vector<std::vector<char>> every = comm_->allGather(mine);
-    Particles all;
-    for (const std::vector<char>& b : every)
-    {
-        ByteReader rd(b);
-        while (!rd.done())
+        std::vector<char> mine;
+        ByteWriter w(mine);
+        for (std::size_t i = 0; i < nOwned_; ++i)
         {
-            unpackParticle(rd, all);
+            packParticle(w, p_, i);
+        }
+        for (const std::vector<char>& b : comm_->allGather(mine))
+        {
+            ByteReader rd(b);
+            while (!rd.done())
+            {
+                unpackParticle(rd, all);
+            }
         }
     }
     std::vector<std::int32_t> order(all.size());
@@ -881,33 +866,22 @@ WorldState World::gatherState() const
     w.put(std::uint64_t(pr.size()));
     for (std::size_t q = 0; q < pr.size(); ++q)
     {
-        w.put(p_.id[pr[q].i]);
-        w.put(p_.id[pr[q].j]);
-        w.put(pr[q].fs);
-        w.put(rolling ? pairs_.rolling()[q] : Vec3{0, 0, 0});
+        IdRows::putPair
+        (
+            w, p_.id[pr[q].i], p_.id[pr[q].j], pr[q].fs,
+            rolling ? pairs_.rolling()[q] : Vec3{0, 0, 0}
+        );
     }
     const std::vector<models::Bond>& br = bonds_.rows();
     w.put(std::uint64_t(br.size()));
     for (std::size_t r = 0; r < br.size(); ++r)
     {
-        w.put(p_.id[br[r].i]);
-        w.put(p_.id[br[r].j]);
-        w.put(br[r]);
-        if (ne)
-        {
-            w.put(bonds_.faces()[r]);
-            for (std::size_t k = 0; k < ne; ++k)
-            {
-                w.put(bonds_.elements()[r*ne + k]);
-            }
-        }
+        IdRows::putBond(w, p_.id[br[r].i], p_.id[br[r].j], bonds_, r);
     }
     w.put(std::uint64_t(wallPairs_.size()));
     for (const WallPair& c : wallPairs_)
     {
-        w.put(p_.id[c.p]);
-        w.put(c.wall);
-        w.put(c.fs);
+        IdRows::putWall(w, p_.id[c.p], c);
     }
     const std::vector<std::vector<char>> every = comm_->allGather(mine);
 
@@ -917,15 +891,8 @@ WorldState World::gatherState() const
     s.integration = integration_;
     s.rng = random_.state();
     std::vector<Vec3> x0;
-    struct IdPair { std::int64_t a, b; Pair row; Vec3 rolling; };
-    std::vector<IdPair> pairs;
-    struct IdBond { std::int64_t a, b; };
-    std::vector<IdBond> bondIds;
-    std::vector<models::Bond> bonds;
-    std::vector<models::FlatJointFace> faces;
-    std::vector<models::ElementState> elements;
-    struct IdWall { std::int64_t p; std::int32_t wall; Vec3 fs; };
-    std::vector<IdWall> walls;
+    IdRows rows;
+    rows.ne = ne;
     for (const std::vector<char>& b : every)
     {
         ByteReader rd(b);
@@ -938,38 +905,17 @@ WorldState World::gatherState() const
         const auto nq = rd.get<std::uint64_t>();
         for (std::uint64_t k = 0; k < nq; ++k)
         {
-            IdPair c{};
-            c.a = rd.get<std::int64_t>();
-            c.b = rd.get<std::int64_t>();
-            c.row.fs = rd.get<Vec3>();
-            c.rolling = rd.get<Vec3>();
-            pairs.push_back(c);
+            rows.getPair(rd);
         }
         const auto nb = rd.get<std::uint64_t>();
         for (std::uint64_t k = 0; k < nb; ++k)
         {
-            IdBond c;
-            c.a = rd.get<std::int64_t>();
-            c.b = rd.get<std::int64_t>();
-            bondIds.push_back(c);
-            bonds.push_back(rd.get<models::Bond>());
-            if (ne)
-            {
-                faces.push_back(rd.get<models::FlatJointFace>());
-                for (std::size_t e = 0; e < ne; ++e)
-                {
-                    elements.push_back(rd.get<models::ElementState>());
-                }
-            }
+            rows.getBond(rd);
         }
         const auto nw = rd.get<std::uint64_t>();
         for (std::uint64_t k = 0; k < nw; ++k)
         {
-            IdWall c;
-            c.p = rd.get<std::int64_t>();
-            c.wall = rd.get<std::int32_t>();
-            c.fs = rd.get<Vec3>();
-            walls.push_back(c);
+            rows.getWall(rd);
         }
     }
 
@@ -1004,40 +950,45 @@ WorldState World::gatherState() const
         store.setFlatJoint(bonds_.nRadial(), bonds_.nAngular());
     }
     std::size_t nIntact = 0;
-    for (std::size_t k = 0; k < bonds.size(); ++k)
+    for (std::size_t k = 0; k < rows.bonds.size(); ++k)
     {
-        bonds[k].i = index.at(bondIds[k].a);
-        bonds[k].j = index.at(bondIds[k].b);
-        nIntact += bonds[k].alive ? 1 : 0;
+        rows.bonds[k].i = index.at(rows.bondIds[k].a);
+        rows.bonds[k].j = index.at(rows.bondIds[k].b);
+        nIntact += rows.bonds[k].alive ? 1 : 0;
     }
-    store.assign(std::move(bonds), nIntact, std::move(faces), std::move(elements));
+    store.assign
+    (
+        std::move(rows.bonds), nIntact, std::move(rows.faces),
+        std::move(rows.elements)
+    );
     store.renumber(identity);
 
     PairList list;
     {
-        std::vector<Pair> rows;
+        std::vector<Pair> pairRows;
         std::vector<Vec3> roll;
-        for (const IdPair& c : pairs)
+        for (const IdRows::PairRow& c : rows.pairs)
         {
-            Pair q = c.row;
+            Pair q{};
             q.i = index.at(c.a);
             q.j = index.at(c.b);
             q.bond = -1;
-            rows.push_back(q);
+            q.fs = c.fs;
+            pairRows.push_back(q);
             if (rolling)
             {
                 roll.push_back(c.rolling);
             }
         }
-        list.assign(std::move(rows), std::move(roll));
+        list.assign(std::move(pairRows), std::move(roll));
         list.renumber(identity);
     }
     // Each pair's link to its bond row, as the step keeps them
-    std::vector<Pair> rows = list.rows();
+    std::vector<Pair> linked = list.rows();
     {
         const std::vector<models::Bond>& b = store.rows();
         std::size_t r = 0;
-        for (Pair& c : rows)
+        for (Pair& c : linked)
         {
             const std::uint64_t key = pairKey(c.i, c.j);
             while (r < b.size() && pairKey(b[r].i, b[r].j) < key)
@@ -1056,14 +1007,14 @@ WorldState World::gatherState() const
             }
         }
     }
-    s.pairs = std::move(rows);
+    s.pairs = std::move(linked);
     s.rolling = list.rolling();
     s.bonds = store.rows();
     s.faces = store.faces();
     s.elements = store.elements();
     s.walls = walls_;
     s.rebuildWallPoints = wallPoint0_;
-    for (const IdWall& c : walls)
+    for (const IdRows::WallRow& c : rows.walls)
     {
         s.wallPairs.push_back(WallPair{index.at(c.p), c.wall, c.fs});
     }

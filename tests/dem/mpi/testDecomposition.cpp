@@ -77,6 +77,27 @@ World bondedBox(const Packing& pk, bool flatJoint, std::uint64_t seed)
     return world;
 }
 
+//- Lateral walls servo to 0.5 MPa, the top platen moves in. The servo
+//  gain is fixed (from the initial contacts): the automatic gain follows
+//  the count of wall contacts, which jumps when a particle touches a wall,
+//  and a contact made one step apart by round-off would then differ by far
+//  more than round-off
+void confineAndLoad(World& w)
+{
+    w.initialise();
+    for (const BoxWall k : {BoxWall::xMin, BoxWall::xMax, BoxWall::yMin, BoxWall::yMax})
+    {
+        Wall& W = w.wall(k);
+        W.motion = Wall::Motion::servo;
+        W.targetStress = 0.5e6;
+        W.maxSpeed = 0.05;
+        W.gain = 0.5*kernels::wallArea(w.walls(), W)/(W.stiffness*w.timeStep());
+    }
+    Wall& top = w.wall(BoxWall::zMax);
+    top.motion = Wall::Motion::velocity;
+    top.velocity = {0, 0, -0.02};
+}
+
 //- Largest differences of two gathered particle sets (same ids)
 struct Difference
 {
@@ -122,24 +143,7 @@ TEST_CASE("decomposed: the elastic response of a confined bonded box agrees"
     for (int axis = 0; axis < 3; ++axis)
     {
         World serial = bondedBox(pk, false, 5);
-        // Lateral walls servo to 0.5 MPa, the top platen moves in. The
-        // servo gain is fixed (from the initial contacts): the automatic
-        // gain follows the count of wall contacts, which jumps when a
-        // particle touches a wall, and a contact made one step apart by
-        // round-off would then differ by far more than round-off
-        serial.initialise();
-        for (const BoxWall k : {BoxWall::xMin, BoxWall::xMax, BoxWall::yMin, BoxWall::yMax})
-        {
-            Wall& w = serial.wall(k);
-            w.motion = Wall::Motion::servo;
-            w.targetStress = 0.5e6;
-            w.maxSpeed = 0.05;
-            w.gain = 0.5*kernels::wallArea(serial.walls(), w)
-                   /(w.stiffness*serial.timeStep());
-        }
-        Wall& top = serial.wall(BoxWall::zMax);
-        top.motion = Wall::Motion::velocity;
-        top.velocity = {0, 0, -0.02};
+        confineAndLoad(serial);
         // Both start from an initialise with these walls (servo speeds),
         // and so re-sort at the same rebuilds
         World parallel = serial;
@@ -354,19 +358,7 @@ TEST_CASE("decomposed: the state file written by all ranks restarts a"
     for (const bool flat : {false, true})
     {
         World serial = bondedBox(pk, flat, 6);
-        serial.initialise();
-        for (const BoxWall k : {BoxWall::xMin, BoxWall::xMax, BoxWall::yMin, BoxWall::yMax})
-        {
-            Wall& w = serial.wall(k);
-            w.motion = Wall::Motion::servo;
-            w.targetStress = 0.5e6;
-            w.maxSpeed = 0.05;
-            w.gain = 0.5*kernels::wallArea(serial.walls(), w)
-                   /(w.stiffness*serial.timeStep());
-        }
-        Wall& top = serial.wall(BoxWall::zMax);
-        top.motion = Wall::Motion::velocity;
-        top.velocity = {0, 0, -0.02};
+        confineAndLoad(serial);
         World parallel = serial;
         parallel.decompose(demTestCommunicator, along(2));
         serial.initialise();

@@ -31,24 +31,24 @@ struct Decomposition
     {
         if (c <= 0)
         {
-            return component(lo, a);
+            return lo[a];
         }
         if (c >= cells[a])
         {
-            return component(hi, a);
+            return hi[a];
         }
         if (!cuts[a].empty())
         {
             return cuts[a][std::size_t(c - 1)];
         }
-        const double l = component(lo, a), h = component(hi, a);
+        const double l = lo[a], h = hi[a];
         return l + (h - l)*c/cells[a];
     }
 
     //- The grid index of position x along axis a (clamped into the grid)
     int cell(const Vec3& x, int a) const
     {
-        const double xa = component(x, a);
+        const double xa = x[a];
         if (!cuts[a].empty())
         {
             // NaN (the rebuild then stops the run) goes to slab 0
@@ -62,7 +62,7 @@ struct Decomposition
               - cuts[a].begin()
             );
         }
-        const double l = component(lo, a), h = component(hi, a);
+        const double l = lo[a], h = hi[a];
         const double c = std::floor((xa - l)/(h - l)*cells[a]);
         if (!(c >= 0))
         {
@@ -88,7 +88,7 @@ struct Decomposition
                 ? -std::numeric_limits<double>::infinity() : plane(a, c[a]);
             const double bHi = c[a] == cells[a] - 1
                 ? std::numeric_limits<double>::infinity() : plane(a, c[a] + 1);
-            const double xa = component(x, a);
+            const double xa = x[a];
             const double d = std::max({0.0, bLo - xa, xa - bHi});
             d2 += d*d;
         }
@@ -132,11 +132,6 @@ struct Decomposition
             cuts.push_back(0.5*(x[k - (k > 0 ? 1 : 0)] + x[k]));
         }
         return cuts;
-    }
-
-    static double component(const Vec3& v, int a)
-    {
-        return a == 0 ? v.x : (a == 1 ? v.y : v.z);
     }
 };
 

@@ -52,46 +52,40 @@ MpiCommunicator::~MpiCommunicator()
 }
 
 
-void MpiCommunicator::sum(double* values, std::size_t n)
+void MpiCommunicator::allReduce
+(
+    void* values, std::size_t n, MPI_Datatype type, MPI_Op op
+)
 {
     check
     (
-        MPI_Allreduce(MPI_IN_PLACE, values, count(n), MPI_DOUBLE, MPI_SUM, comm_),
+        MPI_Allreduce(MPI_IN_PLACE, values, count(n), type, op, comm_),
         "MPI_Allreduce"
     );
+}
+
+
+void MpiCommunicator::sum(double* values, std::size_t n)
+{
+    allReduce(values, n, MPI_DOUBLE, MPI_SUM);
 }
 
 
 void MpiCommunicator::min(double* values, std::size_t n)
 {
-    check
-    (
-        MPI_Allreduce(MPI_IN_PLACE, values, count(n), MPI_DOUBLE, MPI_MIN, comm_),
-        "MPI_Allreduce"
-    );
+    allReduce(values, n, MPI_DOUBLE, MPI_MIN);
 }
 
 
 void MpiCommunicator::max(double* values, std::size_t n)
 {
-    check
-    (
-        MPI_Allreduce(MPI_IN_PLACE, values, count(n), MPI_DOUBLE, MPI_MAX, comm_),
-        "MPI_Allreduce"
-    );
+    allReduce(values, n, MPI_DOUBLE, MPI_MAX);
 }
 
 
 void MpiCommunicator::sum(std::uint64_t* values, std::size_t n)
 {
-    check
-    (
-        MPI_Allreduce
-        (
-            MPI_IN_PLACE, values, count(n), MPI_UINT64_T, MPI_SUM, comm_
-        ),
-        "MPI_Allreduce"
-    );
+    allReduce(values, n, MPI_UINT64_T, MPI_SUM);
 }
 
 
@@ -189,9 +183,6 @@ void MpiCommunicator::exchangeKnown
                 "MPI_Irecv"
             );
         }
-    }
-    for (int r = 0; r < size_; ++r)
-    {
         if (!send[r].empty())
         {
             requests_.emplace_back();

@@ -47,6 +47,9 @@ public:
     MPI_Comm comm() const { return comm_; }
 
 private:
+    //- In-place MPI_Allreduce of n values
+    void allReduce(void* values, std::size_t n, MPI_Datatype type, MPI_Op op);
+
     MPI_Comm comm_ = MPI_COMM_NULL;
     int rank_ = 0, size_ = 1;
     std::vector<char> sendFlat_, recvFlat_;

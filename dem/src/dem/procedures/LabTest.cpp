@@ -245,21 +245,19 @@ public:
                 sXU[a] += X[a]*u[a];
             }
         }
-        if (w.decomposed())
+        // Decomposed: every rank's own particles
+        double sums[9] =
         {
-            double sums[9] =
-            {
-                n, sX[0], sX[1], sU[0], sU[1], sXX[0], sXX[1], sXU[0], sXU[1]
-            };
-            w.sumOverRanks(sums, 9);
-            n = sums[0];
-            for (int a = 0; a < 2; ++a)
-            {
-                sX[a] = sums[1 + a];
-                sU[a] = sums[3 + a];
-                sXX[a] = sums[5 + a];
-                sXU[a] = sums[7 + a];
-            }
+            n, sX[0], sX[1], sU[0], sU[1], sXX[0], sXX[1], sXU[0], sXU[1]
+        };
+        w.sumOverRanks(sums, 9);
+        n = sums[0];
+        for (int a = 0; a < 2; ++a)
+        {
+            sX[a] = sums[1 + a];
+            sU[a] = sums[3 + a];
+            sXX[a] = sums[5 + a];
+            sXU[a] = sums[7 + a];
         }
         // (no 0/0 here: OpenFOAM runs with FOAM_SIGFPE trapping)
         for (int a = 0; a < 2; ++a)
@@ -369,18 +367,10 @@ void load
                 ev[nCounted].mode == models::BreakMode::tension;
             ++(tension ? nTension : nShear);
         }
-        if (w.decomposed())
-        {
-            double counts[2] = {double(nTension), double(nShear)};
-            w.sumOverRanks(counts, 2);
-            r.tension = std::size_t(counts[0]);
-            r.shear = std::size_t(counts[1]);
-        }
-        else
-        {
-            r.tension = nTension;
-            r.shear = nShear;
-        }
+        double counts[2] = {double(nTension), double(nShear)};
+        w.sumOverRanks(counts, 2);   // decomposed: every rank's
+        r.tension = std::size_t(counts[0]);
+        r.shear = std::size_t(counts[1]);
         r.broken = r.tension + r.shear;
 
         const double F = force();
