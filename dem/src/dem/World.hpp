@@ -264,6 +264,21 @@ public:
     //- Collective: intact bonds on all ranks
     std::size_t nBondsTotal() const;
 
+    //- Collective when decomposed: a value per particle (own and ghosts,
+    //  particles().size() of them) summed over the particle's copies on
+    //  every rank, the sum on every copy (a fluid coupling's partial forces
+    //  from each rank's cells, say). Nothing when not decomposed. The
+    //  ghost shell holds every particle within 2 rMax + skin of the box.
+    void sumOverCopies(std::vector<double>& a) const;
+    void sumOverCopies(std::vector<Vec3>& a) const;
+    //- The same with the least value of the copies
+    void minOverCopies(std::vector<double>& a) const;
+    //- Collective when decomposed: the break events of every rank since the
+    //  last share appended to every rank's breaks(), in (time, idA, idB,
+    //  element) order as gatherBreaks() gives them; breaks() is then the
+    //  whole run's log on every rank. Nothing when not decomposed.
+    void shareBreaks();
+
     //- Pressure recorded with break events from now on [Pa]
     void setEventPressure(double p) { eventPressure_ = p; }
 
@@ -412,7 +427,10 @@ private:
     std::size_t nOwned_ = 0;
     std::vector<std::vector<std::int32_t>> ghostSend_;  // per rank: own sent
     std::vector<std::size_t> ghostBegin_;   // ghosts from rank r: [r, r+1)
-    std::vector<std::vector<char>> sendBuffers_, recvBuffers_;
+    mutable std::vector<std::vector<char>> sendBuffers_, recvBuffers_;
+    //- breaks_[0, breaksShared_) are on every rank (decompose's whole
+    //  world's, shareBreaks'); the rest this rank's own since
+    std::size_t breaksShared_ = 0;
 };
 
 } // namespace dem

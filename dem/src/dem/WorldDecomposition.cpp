@@ -51,6 +51,20 @@ private:
 template<class T>
 using ValueType = typename std::decay_t<T>::value_type;
 
+//- A per-particle array of the copies' reductions has one value for each
+//  own particle and ghost
+void checkCopies(std::size_t n, std::size_t nParticles)
+{
+    if (n != nParticles)
+    {
+        throw std::invalid_argument
+        (
+            "dem::World: " + std::to_string(n) + " values for the copies of "
+          + std::to_string(nParticles) + " particles (own and ghosts)"
+        );
+    }
+}
+
 //- Append particle i's values of every per-particle array
 void packParticle(ByteWriter& w, const Particles& p, std::size_t i)
 {
@@ -102,11 +116,12 @@ void forwardToGhosts
     }
 }
 
-//- The ghosts' values of arrays... added to their owners' (the reverse of
-//  forwardToGhosts)
-template<class... T>
-void addToOwners
+//- The ghosts' values of arrays... combined into their owners' by op(own,
+//  ghost) (the reverse of forwardToGhosts)
+template<class Op, class... T>
+void combineToOwners
 (
+    Op op,
     Communicator& comm,
     const std::vector<std::vector<std::int32_t>>& sent,
     const std::vector<std::size_t>& begin,
@@ -133,9 +148,28 @@ void addToOwners
         ByteReader rd(recv[s]);
         for (const std::int32_t i : sent[s])
         {
-            ((arrays[i] += rd.template get<T>()), ...);
+            (op(arrays[i], rd.template get<T>()), ...);
         }
     }
+}
+
+//- The ghosts' values of arrays... added to their owners'
+template<class... T>
+void addToOwners
+(
+    Communicator& comm,
+    const std::vector<std::vector<std::int32_t>>& sent,
+    const std::vector<std::size_t>& begin,
+    std::vector<std::vector<char>>& send,
+    std::vector<std::vector<char>>& recv,
+    std::vector<T>&... arrays
+)
+{
+    combineToOwners
+    (
+        [](auto& a, const auto& b) { a += b; }, comm, sent, begin, send, recv,
+        arrays...
+    );
 }
 
 //- Pairs, bonds and wall contacts keyed by particle ids: how rows travel
@@ -345,6 +379,8 @@ void World::decompose
         );
     }
     comm_ = std::move(comm);
+    // Every rank holds the whole world's break log: shared from here on
+    breaksShared_ = breaks_.size();
     decomposition_ = d;
     shell_ = shell;
     nOwned_ = n;
@@ -807,33 +843,89 @@ Particles World::gatherParticles() const
 }
 
 
-std::vector<BreakEvent> World::gatherBreaks() const
+void World::sumOverCopies(std::vector<double>& a) const
 {
-    std::vector<BreakEvent> all;
     if (!comm_)
     {
-        all = breaks_;
+        return;
     }
-    else
+    checkCopies(a.size(), p_.size());
+    const Stopwatch clock(stats_.communicationSeconds);
+    addToOwners(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a);
+    forwardToGhosts(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a);
+}
+
+
+void World::sumOverCopies(std::vector<Vec3>& a) const
+{
+    if (!comm_)
     {
-        std::vector<char> mine;
-        ByteWriter w(mine);
-        for (const BreakEvent& e : breaks_)
+        return;
+    }
+    checkCopies(a.size(), p_.size());
+    const Stopwatch clock(stats_.communicationSeconds);
+    addToOwners(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a);
+    forwardToGhosts(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a);
+}
+
+
+void World::minOverCopies(std::vector<double>& a) const
+{
+    if (!comm_)
+    {
+        return;
+    }
+    checkCopies(a.size(), p_.size());
+    const Stopwatch clock(stats_.communicationSeconds);
+    combineToOwners
+    (
+        [](double& x, double y) { x = std::min(x, y); },
+        *comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a
+    );
+    forwardToGhosts(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a);
+}
+
+
+void World::shareBreaks()
+{
+    if (!comm_)
+    {
+        return;
+    }
+    std::vector<BreakEvent> all = gatherBreaks();
+    breaks_.swap(all);
+    breaksShared_ = breaks_.size();
+}
+
+
+std::vector<BreakEvent> World::gatherBreaks() const
+{
+    if (!comm_)
+    {
+        return breaks_;
+    }
+    // The shared part is on every rank already: the rest from each
+    std::vector<BreakEvent> all
+    (
+        breaks_.begin(), breaks_.begin() + std::ptrdiff_t(breaksShared_)
+    );
+    std::vector<char> mine;
+    ByteWriter w(mine);
+    for (std::size_t k = breaksShared_; k < breaks_.size(); ++k)
+    {
+        w.put(breaks_[k]);
+    }
+    for (const std::vector<char>& b : comm_->allGather(mine))
+    {
+        ByteReader rd(b);
+        while (!rd.done())
         {
-            w.put(e);
-        }
-        for (const std::vector<char>& b : comm_->allGather(mine))
-        {
-            ByteReader rd(b);
-            while (!rd.done())
-            {
-                all.push_back(rd.get<BreakEvent>());
-            }
+            all.push_back(rd.get<BreakEvent>());
         }
     }
     std::stable_sort
     (
-        all.begin(), all.end(),
+        all.begin() + std::ptrdiff_t(breaksShared_), all.end(),
         [](const BreakEvent& a, const BreakEvent& b)
         {
             if (a.time != b.time) return a.time < b.time;

@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 using namespace dem;
 
@@ -237,6 +238,147 @@ TEST_CASE("decomposed: a bond stretched across a subdomain boundary breaks"
     std::printf("decomposed pair: break at step %.0f, rank %d owns %zu\n",
         serial.breaks()[0].time/serial.timeStep(), demTestCommunicator->rank(),
         parallel.nOwned());
+}
+
+
+TEST_CASE("decomposed: a world decomposed after breaks, and the shared"
+          " break log", "[mpi]")
+{
+    // The pair of the test above, broken serially, then decomposed: every
+    // rank holds the one break (before the shared log, gatherBreaks gave
+    // it once per rank); a second pair breaking decomposed is shared to
+    // every rank's breaks() at the serial step
+    ContactParameters cp;
+    cp.modulus = 1e8;
+    BondParameters bp;
+    bp.modulus = 1e8;
+    bp.tensileStrength = 2e6;
+    bp.cohesion = 1e12;
+    IntegrationParameters ip;
+    ip.timeStep = 1e-7;
+    const int nRanks = demTestCommunicator->size();
+    const double L = 3e-3, r = 0.5e-3;
+    const double xb = -L + 2*L/nRanks*(nRanks > 1 ? 1 : 0.5);
+    World serial(cp, bp, ip, 1);
+    const auto moved = Fixity::fixVelocity | Fixity::fixSpin;
+    serial.addParticle({xb - r, 0, 0}, r, 2600, {0, 0, 0}, moved);
+    serial.addParticle({xb + r, 0, 0}, r, 2600, {0.2, 0, 0}, moved);
+    serial.addParticle({xb - r, 0, 2*L}, r, 2600, {0, 0, 0}, moved);
+    serial.addParticle({xb + r, 0, 2*L}, r, 2600, {0, 0, 0}, moved);
+    REQUIRE(serial.bondContacts() == 2);
+    for (int s = 0; s < 5000 && serial.nBonds() > 1; ++s)
+    {
+        serial.step();
+    }
+    REQUIRE(serial.breaks().size() == 1);
+
+    // Pull the second pair apart from here, in both runs
+    World parallel = serial;
+    for (World* w : {&serial, &parallel})
+    {
+        for (std::size_t i = 0; i < w->particles().size(); ++i)
+        {
+            const auto& p = w->particles();
+            if (p.id[i] == 3)
+            {
+                w->setVelocity(std::int32_t(i), {0.2, 0, 0});
+            }
+        }
+    }
+    Decomposition d;
+    d.lo = {-L, -L, -L};
+    d.hi = {L, L, 3*L};
+    d.cells = {nRanks, 1, 1};
+    parallel.decompose(demTestCommunicator, d);
+    CHECK(parallel.gatherBreaks().size() == 1);
+    CHECK(parallel.breaks().size() == 1);
+
+    for (int s = 0; s < 5000 && serial.nBonds() > 0; ++s)
+    {
+        serial.step();
+    }
+    parallel.run(serial.stepCount() - parallel.stepCount());
+    parallel.shareBreaks();
+    REQUIRE(serial.breaks().size() == 2);
+    REQUIRE(parallel.breaks().size() == 2);
+    CHECK(parallel.gatherBreaks().size() == 2);
+    CHECK(parallel.breaks()[1].idA == serial.breaks()[1].idA);
+    CHECK(std::abs(parallel.breaks()[1].time - serial.breaks()[1].time) < 0.01*serial.timeStep());
+    // Sharing again adds nothing
+    parallel.shareBreaks();
+    CHECK(parallel.breaks().size() == 2);
+    CHECK(parallel.gatherState().breaks.size() == 2);
+}
+
+
+TEST_CASE("decomposed: values summed and least over a particle's copies",
+          "[mpi]")
+{
+    // Every own particle and ghost: sum of 1 over its copies (1 + the ranks
+    // that hold it as a ghost) and least rank holding it; checked against
+    // the copies' ids gathered from all ranks
+    const Packing pk = box(1500, 11);
+    World w = bondedBox(pk, false, 3);
+    const int nRanks = demTestCommunicator->size();
+    const int me = demTestCommunicator->rank();
+    w.decompose(demTestCommunicator, std::array<int, 3>{nRanks, 1, 1});
+    w.run(20);
+    const Particles& p = w.particles();
+    const std::size_t n = p.size();
+    std::vector<double> ones(n, 1.0), rank(n, double(me));
+    std::vector<Vec3> vec(n, Vec3{1.0, 2.0, double(me)});
+    w.sumOverCopies(ones);
+    w.minOverCopies(rank);
+    w.sumOverCopies(vec);
+
+    // Every rank's copies (id, rank)
+    std::vector<char> mine;
+    ByteWriter out(mine);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        out.put(p.id[i]);
+    }
+    std::map<std::int64_t, std::pair<int, int>> copies;     // count, least
+    std::map<std::int64_t, int> rankSum;
+    int r = 0;
+    for (const std::vector<char>& b : demTestCommunicator->allGather(mine))
+    {
+        ByteReader in(b);
+        while (!in.done())
+        {
+            const auto id = in.get<std::int64_t>();
+            auto it = copies.find(id);
+            if (it == copies.end())
+            {
+                copies[id] = {1, r};
+            }
+            else
+            {
+                ++it->second.first;
+                it->second.second = std::min(it->second.second, r);
+            }
+            rankSum[id] += r;
+        }
+        ++r;
+    }
+    std::size_t nBad = 0, nShared = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const auto& c = copies.at(p.id[i]);
+        nShared += c.first > 1;
+        nBad += ones[i] != c.first || rank[i] != c.second
+             || vec[i].x != c.first || vec[i].y != 2.0*c.first
+             || vec[i].z != rankSum.at(p.id[i]);
+    }
+    CHECK(nBad == 0);
+    if (nRanks > 1)
+    {
+        CHECK(nShared > 0);
+    }
+    std::vector<double> wrong(n + 1, 0.0);
+    CHECK_THROWS_AS(w.sumOverCopies(wrong), std::invalid_argument);
+    std::printf("copies: rank %d, %zu of %zu local particles held by more"
+        " than one rank\n", me, nShared, n);
 }
 
 
