@@ -8,17 +8,26 @@ License
 
 #include "bondNetwork.H"
 #include "Map.H"
+#include "scalarField.H"
+#include "vectorField.H"
+#include "Pstream.H"
+#include "demConversions.H"
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
 void Foam::bpm::bondNetwork::update(const dem::World& world)
 {
-    if
-    (
+    const bool decomposed = world.decomposed();
+    bool unchanged =
         nBreaks_ == std::int64_t(world.breaks().size())
      && step_ == world.stepCount()
-     && nBonds_ == world.nBonds()
-    )
+     && nBonds_ == world.nBonds();
+    if (decomposed)
+    {
+        // The updates below are collective
+        unchanged = !returnReduce(!unchanged, orOp<bool>());
+    }
+    if (unchanged)
     {
         return;
     }
@@ -27,30 +36,64 @@ void Foam::bpm::bondNetwork::update(const dem::World& world)
     nBreaks_ = std::int64_t(world.breaks().size());
 
     const auto& bonds = world.bonds();
+    const dem::Particles& P = world.particles();
 
-    label nIntact = 0;
-    for (const auto& b : bonds)
+    if (decomposed)
     {
-        nIntact += b.alive ? 1 : 0;
-    }
-    intact_.setSize(nIntact);
-    nIntact = 0;
-    for (const auto& b : bonds)
-    {
-        if (b.alive)
+        // Each bond is on the processor of its lower-id particle: the
+        // intact bonds of each particle, summed over its copies
+        std::vector<double> ends(P.size(), 0.0);
+        for (const auto& b : bonds)
         {
-            intact_[nIntact++] = labelPair(b.i, b.j);
+            if (b.alive)
+            {
+                ends[b.i] += 1;
+                ends[b.j] += 1;
+            }
+        }
+        world.sumOverCopies(ends);
+        label nIntact = 0;
+        for (const double e : ends)
+        {
+            nIntact += label(e + 0.5);
+        }
+        intact_.setSize(nIntact);
+        nIntact = 0;
+        for (std::size_t i = 0; i < ends.size(); ++i)
+        {
+            for (label k = 0; k < label(ends[i] + 0.5); ++k)
+            {
+                intact_[nIntact++] = labelPair(label(i), -1);
+            }
+        }
+    }
+    else
+    {
+        label nIntact = 0;
+        for (const auto& b : bonds)
+        {
+            nIntact += b.alive ? 1 : 0;
+        }
+        intact_.setSize(nIntact);
+        nIntact = 0;
+        for (const auto& b : bonds)
+        {
+            if (b.alive)
+            {
+                intact_[nIntact++] = labelPair(b.i, b.j);
+            }
         }
     }
 
     const auto& breaks = world.breaks();
     broken_.setSize(label(breaks.size()));
-    if (breaks.empty())
+    if (!returnReduce(breaks.size() > 0, orOp<bool>()))
     {
+        broken_.clear();
         return;
     }
 
-    const auto& id = world.particles().id;
+    const auto& id = P.id;
     Map<label> indexOf(2*label(id.size()));
     for (std::size_t i = 0; i < id.size(); ++i)
     {
@@ -59,19 +102,88 @@ void Foam::bpm::bondNetwork::update(const dem::World& world)
 
     // A flat joint's face is a crack when its last bonded element breaks
     // (last); the partial breaks before it leave the face bonded
-    label nBroken = 0;
-    for (const auto& e : breaks)
+    if (!decomposed)
     {
+        label nBroken = 0;
+        for (const auto& e : breaks)
+        {
+            if (!e.last)
+            {
+                continue;
+            }
+            const auto a = indexOf.cfind(label(e.idA));
+            const auto b = indexOf.cfind(label(e.idB));
+            if (a.found() && b.found())
+            {
+                brokenBond& bb = broken_[nBroken++];
+                bb.i = *a;
+                bb.j = *b;
+                bb.delta = toFoam(P.x[*b] - P.x[*a]);
+                bb.RA = P.radius[*a];
+                bb.RB = P.radius[*b];
+            }
+        }
+        broken_.setSize(nBroken);
+        return;
+    }
+
+    // Decomposed: the positions and radii of both particles of every
+    // broken bond from their owners (one processor each, the others add
+    // zero; every processor has the same break log)
+    const label nOwn = label(world.nOwned());
+    const label nEvents = label(breaks.size());
+    vectorField xA(nEvents, Zero), xB(nEvents, Zero);
+    scalarField rA(nEvents, Zero), rB(nEvents, Zero);
+    for (label k = 0; k < nEvents; ++k)
+    {
+        const auto& e = breaks[k];
         if (!e.last)
         {
             continue;
         }
         const auto a = indexOf.cfind(label(e.idA));
         const auto b = indexOf.cfind(label(e.idB));
-        if (a.found() && b.found())
+        if (a.found() && *a < nOwn)
         {
-            broken_[nBroken++] = labelPair(*a, *b);
+            xA[k] = toFoam(P.x[*a]);
+            rA[k] = P.radius[*a];
         }
+        if (b.found() && *b < nOwn)
+        {
+            xB[k] = toFoam(P.x[*b]);
+            rB[k] = P.radius[*b];
+        }
+    }
+    Pstream::listCombineGather(xA, plusEqOp<vector>());
+    Pstream::listCombineScatter(xA);
+    Pstream::listCombineGather(xB, plusEqOp<vector>());
+    Pstream::listCombineScatter(xB);
+    Pstream::listCombineGather(rA, plusEqOp<scalar>());
+    Pstream::listCombineScatter(rA);
+    Pstream::listCombineGather(rB, plusEqOp<scalar>());
+    Pstream::listCombineScatter(rB);
+
+    label nBroken = 0;
+    for (label k = 0; k < nEvents; ++k)
+    {
+        const auto& e = breaks[k];
+        // Both particles still somewhere (radius > 0), one of them here
+        if (!e.last || !(rA[k] > 0) || !(rB[k] > 0))
+        {
+            continue;
+        }
+        const auto a = indexOf.cfind(label(e.idA));
+        const auto b = indexOf.cfind(label(e.idB));
+        if (!a.found() && !b.found())
+        {
+            continue;
+        }
+        brokenBond& bb = broken_[nBroken++];
+        bb.i = a.found() ? *a : -1;
+        bb.j = b.found() ? *b : -1;
+        bb.delta = xB[k] - xA[k];
+        bb.RA = rA[k];
+        bb.RB = rB[k];
     }
     broken_.setSize(nBroken);
 }

@@ -17,7 +17,16 @@ Description
     its face is bonded and broken at the break of its last element (the
     event flagged last); its partial breaks are in neither list.
 
-    A broken bond whose particle has been removed is dropped.
+    A broken bond whose particle has been removed is dropped. Each broken
+    bond comes with its geometry, the centre distance vector and the radii,
+    so that a processor holding only one of its particles has it.
+
+    With the decomposed DEM (dem::World::decomposed) a processor lists the
+    particles it holds (own and ghosts): an intact bond's pair as (i, -1)
+    for each intact bond of particle i, as many as it has on all
+    processors (its ends, summed over the copies), and a broken bond with
+    -1 for a particle it does not hold, the geometry from the processors
+    that own the two particles.
 
     The lists change only when the DEM steps: update() keeps them when the
     world's step count, intact-bond count and break count are those of the
@@ -34,6 +43,7 @@ SourceFiles
 
 #include "labelPair.H"
 #include "List.H"
+#include "vector.H"
 
 #include "dem/World.hpp"
 
@@ -50,13 +60,27 @@ namespace bpm
 
 class bondNetwork
 {
+public:
+
+    //- A broken bond: its particles (-1: not on this processor), the
+    //  centre distance vector from i to j and the radii
+    struct brokenBond
+    {
+        label i = -1, j = -1;
+        vector delta = Zero;
+        scalar RA = 0, RB = 0;
+    };
+
+
+private:
+
     // Private Data
 
         //- Particle pairs of the intact bonds
         List<labelPair> intact_;
 
-        //- Particle pairs of the broken bonds
-        List<labelPair> broken_;
+        //- The broken bonds
+        List<brokenBond> broken_;
 
         //- The world's step count, bonds and breaks at the last update;
         //  nBreaks_ -1 before the first
@@ -79,7 +103,7 @@ public:
         void update(const dem::World& world);
 
         const List<labelPair>& intact() const { return intact_; }
-        const List<labelPair>& broken() const { return broken_; }
+        const List<brokenBond>& broken() const { return broken_; }
 };
 
 

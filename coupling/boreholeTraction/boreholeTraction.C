@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "boreholeTraction.H"
+#include "Map.H"
 #include "syncTools.H"
 #include "boreExposure.hpp"
 #include "surfaceFields.H"
@@ -236,12 +237,15 @@ void Foam::bpm::boreholeTraction::addForce
 
     // The particles that can stop a ray: centre outside the bore, within
     // three largest diameters of its wall, axially within the rays'
-    // range. Every process holds every particle (the replicated DEM), so
-    // every process casts the same rays; each adds the force to the
-    // particles it couples (cell >= 0)
+    // range. Every process casts the same rays over the same particles
+    // (the replicated DEM: its own; the decomposed DEM: every processor's
+    // own ones, gathered); each adds the force to the particles it couples
+    // (cell >= 0)
     const vectorField& x = particles.x();
     const scalarField& d = particles.d();
     const labelList& cell = particles.cell();
+    const bool decomposed = particles.decomposed();
+    const label nCandidates = decomposed ? particles.nOwn() : x.size();
     const bx::Bore bore
     {
         {origin_.x(), origin_.y(), origin_.z()},
@@ -250,13 +254,14 @@ void Foam::bpm::boreholeTraction::addForce
         {e2_.x(), e2_.y(), e2_.z()},
         sMin_, sMax_
     };
-    const scalar depth = 3*(d.size() ? max(d) : 0);
+    const scalar depth =
+        3*returnReduce(d.size() ? max(d) : 0, maxOp<scalar>());
 
     std::vector<label> who;
     std::vector<double> r;
     std::vector<std::array<double, 3>> c;
     scalar dMin = GREAT;
-    forAll(x, i)
+    for (label i = 0; i < nCandidates; ++i)
     {
         const vector dx(x[i] - origin_);
         const scalar s = dx & axis_;
@@ -271,6 +276,52 @@ void Foam::bpm::boreholeTraction::addForce
             r.push_back(R);
             c.push_back({x[i].x(), x[i].y(), x[i].z()});
             dMin = min(dMin, d[i]);
+        }
+    }
+    if (decomposed)
+    {
+        // Every processor's candidates in processor order; who: this
+        // processor's copy of each (own or ghost), -1 if it has none
+        const label me = Pstream::myProcNo();
+        List<List<vector>> allX(Pstream::nProcs());
+        List<scalarList> allR(Pstream::nProcs());
+        List<labelList> allId(Pstream::nProcs());
+        allX[me].setSize(label(who.size()));
+        allR[me].setSize(label(who.size()));
+        allId[me].setSize(label(who.size()));
+        forAll(allX[me], k)
+        {
+            allX[me][k] = x[who[k]];
+            allR[me][k] = r[k];
+            allId[me][k] = particles.id()[who[k]];
+        }
+        Pstream::gatherList(allX);
+        Pstream::scatterList(allX);
+        Pstream::gatherList(allR);
+        Pstream::scatterList(allR);
+        Pstream::gatherList(allId);
+        Pstream::scatterList(allId);
+
+        Map<label> local(2*x.size());
+        forAll(particles.id(), i)
+        {
+            local.insert(particles.id()[i], i);
+        }
+        who.clear();
+        r.clear();
+        c.clear();
+        dMin = GREAT;
+        forAll(allX, proc)
+        {
+            forAll(allX[proc], k)
+            {
+                const auto iter = local.cfind(allId[proc][k]);
+                who.push_back(iter.found() ? *iter : -1);
+                r.push_back(allR[proc][k]);
+                const vector& xk = allX[proc][k];
+                c.push_back({xk.x(), xk.y(), xk.z()});
+                dMin = min(dMin, 2*allR[proc][k]);
+            }
         }
     }
     if (who.empty())
@@ -293,7 +344,7 @@ void Foam::bpm::boreholeTraction::addForce
     for (std::size_t k = 0; k < who.size(); ++k)
     {
         const label i = who[k];
-        if (cell[i] >= 0)
+        if (i >= 0 && cell[i] >= 0)
         {
             force[i] += (pBore - pc[cell[i]])*vector(A[k][0], A[k][1], A[k][2]);
         }
@@ -344,7 +395,8 @@ const Foam::volScalarField& Foam::bpm::boreholeTraction::loadPressure
     // on every processor until no processor has more to do), so that a
     // decomposed run fills as the serial one
     const scalarField& d = particles.d();
-    const scalar band = boreRadius_ + (d.size() ? max(d) : 0);
+    const scalar band =
+        boreRadius_ + returnReduce(d.size() ? max(d) : 0, maxOp<scalar>());
     const vectorField& C = mesh_.C();
     const labelUList& own = mesh_.owner();
     const labelUList& nei = mesh_.neighbour();

@@ -91,6 +91,8 @@ Foam::bpm::couplingParticles::couplingParticles(const fvMesh& mesh)
 :
     mesh_(mesh),
     bounds_(mesh.bounds()),
+    world_(nullptr),
+    nOwn_(0),
     nHint_(0),
     nNeighbour_(0),
     nSearch_(0),
@@ -135,7 +137,12 @@ void Foam::bpm::couplingParticles::update
 )
 {
     const label n = label(particles.size);
+    if (!world_)
+    {
+        nOwn_ = n;
+    }
 
+    id_.setSize(n);
     x_.setSize(n);
     v_.setSize(n);
     d_.setSize(n);
@@ -150,6 +157,7 @@ void Foam::bpm::couplingParticles::update
         v_[i] = toFoam(particles.v[i]);
         d_[i] = 2*particles.radius[i];
         V_[i] = pi/6*d_[i]*d_[i]*d_[i];
+        id_[i] = label(particles.id[i]);
         const auto iter = lastCell_.cfind(label(particles.id[i]));
         cell_[i] = locate(x_[i], iter.found() ? *iter : -1);
     }
@@ -157,7 +165,7 @@ void Foam::bpm::couplingParticles::update
     cellPointWeightsValid_ = false;
     // In parallel a particle on a processor face may be found by two
     // processors: the lowest-numbered one couples it
-    keepLowestProcessor(cell_);
+    keepLowestCopy(cell_);
 
     lastCell_.clear();
     lastCell_.resize(2*n);
@@ -167,6 +175,101 @@ void Foam::bpm::couplingParticles::update
         {
             lastCell_.insert(label(particles.id[i]), cell_[i]);
         }
+    }
+}
+
+
+void Foam::bpm::couplingParticles::update(const dem::World& world)
+{
+    world_ = world.decomposed() ? &world : nullptr;
+    nOwn_ = label(world.nOwned());
+    update(world.couplingView());
+}
+
+
+void Foam::bpm::couplingParticles::keepLowestCopy(labelList& cells) const
+{
+    if (!world_)
+    {
+        keepLowestProcessor(cells);
+        return;
+    }
+    const scalar me = Pstream::myProcNo();
+    std::vector<double> lowest(cells.size());
+    forAll(cells, i)
+    {
+        lowest[i] = cells[i] >= 0 ? me : GREAT;
+    }
+    world_->minOverCopies(lowest);
+    forAll(cells, i)
+    {
+        if (lowest[i] != me)
+        {
+            cells[i] = -1;
+        }
+    }
+}
+
+
+void Foam::bpm::couplingParticles::sumOverCopies(labelList& values) const
+{
+    if (world_)
+    {
+        std::vector<double> a(values.begin(), values.end());
+        world_->sumOverCopies(a);
+        forAll(values, i)
+        {
+            values[i] = label(std::lround(a[i]));
+        }
+    }
+    else if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(values, plusEqOp<label>());
+        Pstream::listCombineScatter(values);
+    }
+}
+
+
+void Foam::bpm::couplingParticles::sumOverCopies(scalarField& values) const
+{
+    if (world_)
+    {
+        std::vector<double> a(values.begin(), values.end());
+        world_->sumOverCopies(a);
+        forAll(values, i)
+        {
+            values[i] = a[i];
+        }
+    }
+    else if (Pstream::parRun())
+    {
+        // The sum computed on the master and sent to all: the same bits on
+        // every processor
+        Pstream::listCombineGather(values, plusEqOp<scalar>());
+        Pstream::listCombineScatter(values);
+    }
+}
+
+
+void Foam::bpm::couplingParticles::sumOverCopies(vectorField& values) const
+{
+    if (world_)
+    {
+        std::vector<dem::Vec3> a(values.size());
+        forAll(values, i)
+        {
+            a[i] = toDem(values[i]);
+        }
+        world_->sumOverCopies(a);
+        forAll(values, i)
+        {
+            values[i] = toFoam(a[i]);
+        }
+    }
+    else if (Pstream::parRun())
+    {
+        Pstream::listCombineGather(values, plusEqOp<vector>());
+        Pstream::listCombineScatter(values);
     }
 }
 
@@ -222,12 +325,8 @@ void Foam::bpm::couplingParticles::sumOverProcessors
     {
         return;
     }
-    // The sum computed on the master and sent to all: the same bits on
-    // every processor
-    Pstream::listCombineGather(force, plusEqOp<vector>());
-    Pstream::listCombineScatter(force);
-    Pstream::listCombineGather(beta, plusEqOp<scalar>());
-    Pstream::listCombineScatter(beta);
+    sumOverCopies(force);
+    sumOverCopies(beta);
 }
 
 
@@ -285,9 +384,13 @@ Foam::label Foam::bpm::couplingParticles::nInside() const
 
 void Foam::bpm::couplingParticles::report(Ostream& os) const
 {
-    // Totals over the processors (each particle is coupled by one)
+    // Totals over the processors (each particle is coupled by one); each
+    // particle once: the replicated DEM's lists are the same on every
+    // processor, the decomposed DEM's own particles are not
+    const label nParticles =
+        world_ ? returnReduce(nOwn_, sumOp<label>()) : size();
     os  << "Coupling: " << returnReduce(nInside(), sumOp<label>()) << " of "
-        << size() << " particles in the mesh, volume "
+        << nParticles << " particles in the mesh, volume "
         << returnReduce(volumeInside(), sumOp<scalar>())
         << " m^3; located (cumulative) "
         << returnReduce(nHint_, sumOp<label>()) << " in the previous cell, "

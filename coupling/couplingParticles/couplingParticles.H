@@ -23,6 +23,15 @@ Description
     Libdem may re-sort its particles (Morton order); the previous cells are
     kept by persistent particle id, so the re-sort costs nothing here.
 
+    Parallel: with the replicated DEM (decomposeParDict demDecomposition
+    replicated) every processor holds every particle and the per-particle
+    sums are over the processors' lists. With the decomposed DEM
+    (update(const dem::World&) of a decomposed world) a processor holds its
+    own particles and ghosts, every particle touching its cells
+    (bpm::decomposeDem), and the sums are over each particle's copies
+    (dem::World::sumOverCopies). Either way a particle whose centre two
+    processors find (on a processor face) is coupled by the lower-numbered.
+
     Fluid fields at the particles (interpolate) come from OpenFOAM's
     interpolation classes, selected by the keyword interpolation of
     constant/couplingProperties:
@@ -53,6 +62,7 @@ SourceFiles
 #include "PtrList.H"
 
 #include "dem/CouplingView.hpp"
+#include "dem/World.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -73,6 +83,17 @@ class couplingParticles
 
         //- Bounding box of the mesh (a static mesh)
         const boundBox bounds_;
+
+        //- The decomposed DEM of the last update (its copies' sums); null:
+        //  serial, or the replicated DEM
+        const dem::World* world_;
+
+        //- The first nOwn_ particles are this processor's own (all of
+        //  them but with the decomposed DEM)
+        label nOwn_;
+
+        //- Persistent particle ids
+        labelList id_;
 
         //- Centre positions [m]
         vectorField x_;
@@ -111,6 +132,10 @@ class couplingParticles
         //- The cellPoint weights, computed if needed
         const PtrList<cellPointWeight>& cellPointWeights() const;
 
+        //- keepLowestProcessor for the particles' cells (over the copies
+        //  with the decomposed DEM)
+        void keepLowestCopy(labelList& cells) const;
+
 
 public:
 
@@ -142,8 +167,21 @@ public:
         // Exchange with libdem
 
             //- Copy positions, velocities and radii from libdem's coupling
-            //  view and locate every particle in the mesh
+            //  view and locate every particle in the mesh (serial, or the
+            //  replicated DEM)
             void update(const dem::CouplingView& particles);
+
+            //- The same from the world's view; a decomposed world's own
+            //  particles and ghosts, the sums over their copies
+            void update(const dem::World& world);
+
+            //- Sum a value of each particle (in the order of the last
+            //  update) over the processors that hold it, the sum on every
+            //  one: over the copies with the decomposed DEM, over the
+            //  processors' lists with the replicated; nothing in serial
+            void sumOverCopies(labelList& values) const;
+            void sumOverCopies(scalarField& values) const;
+            void sumOverCopies(vectorField& values) const;
 
             //- In parallel, sum each particle's force and drag coefficient
             //  over the processors (each has the part of its own cells: the
@@ -176,6 +214,14 @@ public:
             const scalarField& d() const { return d_; }
             const scalarField& V() const { return V_; }
             const labelList& cell() const { return cell_; }
+            const labelList& id() const { return id_; }
+
+            //- This processor's own particles: the first nOwn()
+            label nOwn() const { return nOwn_; }
+
+            //- Whether the particles are a decomposed DEM's (own and
+            //  ghosts)
+            bool decomposed() const { return world_ != nullptr; }
 
             //- Particles inside the mesh
             label nInside() const;

@@ -147,7 +147,7 @@ void Foam::bpm::demOutput::writeParticles(const dem::World& world)
 {
     const dem::Particles& P = world.particles();
 
-    located_.update(world.couplingView());
+    located_.update(world);
 
     const label nAll = label(P.size());
 
@@ -159,6 +159,12 @@ void Foam::bpm::demOutput::writeParticles(const dem::World& world)
             ++nBonds[b.i];
             ++nBonds[b.j];
         }
+    }
+    // The decomposed DEM holds a bond on one processor: its particles'
+    // counts summed over their copies
+    if (world.decomposed())
+    {
+        located_.sumOverCopies(nBonds);
     }
 
     const labelList& cell = located_.cell();

@@ -57,8 +57,11 @@ Description
 Usage
     \b bpmFoam [OPTION]
 
-    -parallel decomposes the fluid; the DEM is replicated on every
-    process (doc/decisions.md; issue 13 decomposes it).
+    -parallel decomposes the fluid and the DEM: each processor's DEM is
+    the particles of its mesh's box and a ghost shell around it (method
+    simple or hierarchical; bpm::decomposeDem, doc/userGuide.md section 3).
+    decomposeParDict's demDecomposition replicated runs the whole DEM on
+    every processor instead (the reference).
 
     constant/couplingProperties (optional; see bpm::couplingProperties):
     \verbatim
@@ -89,6 +92,7 @@ Usage
 #include "demProperties.H"
 #include "demConversions.H"
 #include "createDemWorld.H"
+#include "decomposeDem.H"
 #include "wallsTable.H"
 
 #include "couplingProperties.H"
@@ -353,7 +357,7 @@ int main(int argc, char *argv[])
                 injection.write
                 (
                     pBorehole,
-                    label(demWorld.nBonds()),
+                    label(demWorld.nBondsTotal()),
                     nDemTension + nDemShear,
                     nDemTension,
                     nDemShear,

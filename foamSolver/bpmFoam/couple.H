@@ -15,11 +15,13 @@
 
     // The particles have moved since the last exchange (the DEM stepped,
     // or this is the first): else their cells, the void fraction and the
-    // bonds are the last exchange's (the same on every processor: the DEM
-    // is replicated)
-    const bool demMoved =
+    // bonds are the last exchange's (decided alike on every processor)
+    const bool demMoved = returnReduce
+    (
         coupledParticles != label(demWorld.particles().size())
-     || coupledDemSteps != demWorld.stepCount();
+     || coupledDemSteps != demWorld.stepCount(),
+        orOp<bool>()
+    );
     coupledParticles = label(demWorld.particles().size());
     coupledDemSteps = demWorld.stepCount();
 
@@ -27,7 +29,7 @@
 
     if (demMoved)
     {
-        couplingParticles.update(demWorld.couplingView());
+        couplingParticles.update(demWorld);
     }
 
     const auto t1 = clock::now();

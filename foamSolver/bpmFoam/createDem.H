@@ -52,6 +52,23 @@ scalar demEscapeMargin = 0;
     }
 }
 
+// In parallel the DEM is decomposed to the processor meshes (the default;
+// decomposeParDict's demDecomposition replicated: every processor runs the
+// whole DEM; coupling/demStart/decomposeDem.H)
+if (bpm::demDecomposed(runTime))
+{
+    bpm::decomposeDem(mesh, demWorld);
+}
+
+// The DEM's particles: with the decomposed DEM, the processors' own summed
+const auto demParticleCount = [&demWorld]()
+{
+    return
+        demWorld.decomposed()
+      ? returnReduce(label(demWorld.nOwned()), sumOp<label>())
+      : label(demWorld.particles().size());
+};
+
 // lastWriteTime (bpmFoam.C): the last time written, named when a run stops
 
 // The DEM time step against the fluid's, however the DEM started
@@ -104,6 +121,6 @@ if (!demRestart)
 {
     demWallsTable.write
     (
-        demWorld.walls(), 0, label(demWorld.nBonds()), 0, 0, 0
+        demWorld.walls(), 0, label(demWorld.nBondsTotal()), 0, 0, 0
     );
 }

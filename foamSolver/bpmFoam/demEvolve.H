@@ -18,7 +18,22 @@
             << " (to t = " << stages.endTime(stages.current()) << " s)"
             << endl;
 
-        if (stages.bondRequested())
+        if (stages.bondRequested() && demWorld.decomposed())
+        {
+            // Bonding is serial: the whole world gathered, bonded and
+            // decomposed again
+            dem::World whole(bpm::gatherDem(demWorld));
+            const label nBonds = label(whole.bondContacts());
+            whole.initialise();
+            demWorld = whole;
+            bpm::decomposeDem(mesh, demWorld);
+
+            Info<< "DEM: bonded " << nBonds << " contacts, "
+                << scalar(2*nBonds)/max(demParticleCount(), 1)
+                << " bonds per particle, DEM time step "
+                << demWorld.timeStep() << " s" << endl;
+        }
+        else if (stages.bondRequested())
         {
             const label nBonds = label(demWorld.bondContacts());
             demWorld.initialise();
@@ -47,6 +62,8 @@
 
     const auto start = std::chrono::steady_clock::now();
     demWorld.run(nSteps);
+    // The decomposed DEM: every processor's breaks in every processor's log
+    demWorld.shareBreaks();
     const double seconds = std::chrono::duration<double>
     (
         std::chrono::steady_clock::now() - start
@@ -82,7 +99,7 @@
         << " s, t = " << demWorld.time() << " s, "
         << label(seconds > 0 ? scalar(nSteps)/seconds : 0) << " steps/s, ETA "
         << std::round(eta) << " s" << nl
-        << "DEM: bonds " << label(demWorld.nBonds()) << ", broken "
+        << "DEM: bonds " << label(demWorld.nBondsTotal()) << ", broken "
         << nDemTension + nDemShear << " (tension " << nDemTension
         << ", shear " << nDemShear << ")" << nl
         << "DEM: wall stress [Pa]";

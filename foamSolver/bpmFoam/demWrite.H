@@ -17,7 +17,7 @@ if (runTime.writeTime())
     (
         demWorld.walls(),
         demProperties.stages().current() + 1,
-        label(demWorld.nBonds()),
+        label(demWorld.nBondsTotal()),
         nDemTension + nDemShear,
         nDemTension,
         nDemShear
@@ -28,7 +28,17 @@ if (runTime.writeTime())
 
     writePause("the fields");
 
-    dem::io::writeState(demWorld, uniformDir/"dem.h5");
+    // The decomposed DEM: gathered, the whole state in each processor's
+    // directory, as the replicated DEM writes it (any process count
+    // restarts from it)
+    if (demWorld.decomposed())
+    {
+        dem::io::writeState(bpm::gatherDem(demWorld), uniformDir/"dem.h5");
+    }
+    else
+    {
+        dem::io::writeState(demWorld, uniformDir/"dem.h5");
+    }
 
     writePause("dem.h5");
 

@@ -8,9 +8,10 @@
     scalar largest = 0;
     label nDiffer = 0;
     label worstParticle = -1;
+    // (the decomposed DEM: each processor's own particles, then summed)
     if (stateFluidForce.size() == force.size())
     {
-        for (std::size_t i = 0; i < force.size(); ++i)
+        for (std::size_t i = 0; i < demWorld.nOwned(); ++i)
         {
             const vector a(bpm::toFoam(force[i]));
             const vector b(bpm::toFoam(stateFluidForce[i]));
@@ -26,8 +27,20 @@
             }
         }
     }
+    if (demWorld.decomposed())
+    {
+        const scalar worstHere = worst;
+        reduce(nDiffer, sumOp<label>());
+        reduce(largest, maxOp<scalar>());
+        reduce(worst, maxOp<scalar>());
+        if (worstHere != worst)
+        {
+            worstParticle = -1;
+        }
+        reduce(worstParticle, maxOp<label>());
+    }
     Info<< "Restart: fluid forces of the first exchange against the state's:"
-        << ' ' << nDiffer << " of " << label(force.size())
+        << ' ' << nDiffer << " of " << demParticleCount()
         << " particles differ";
     if (nDiffer)
     {

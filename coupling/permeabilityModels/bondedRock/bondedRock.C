@@ -68,7 +68,6 @@ void Foam::bpm::permeabilityModels::bondedRock::update
 
     const label nCells = mesh_.nCells();
     const scalarField& Vc = mesh_.V();
-    const vectorField& x = particles.x();
     const vectorField& v = particles.v();
     const scalarField& d = particles.d();
     const scalarField& V = particles.V();
@@ -98,7 +97,8 @@ void Foam::bpm::permeabilityModels::bondedRock::update
     {
         for (const label i : {b.first(), b.second()})
         {
-            if (i >= nWeighted)
+            // (-1: the decomposed DEM lists one end per entry)
+            if (i < 0 || i >= nWeighted)
             {
                 continue;
             }
@@ -112,20 +112,20 @@ void Foam::bpm::permeabilityModels::bondedRock::update
     // Cubic-law conductivity of the broken bonds, half to each end,
     // spread like the end's particle
     symmTensorField kFrac(nCells, Zero);
-    for (const labelPair& b : bonds.broken())
+    for (const bondNetwork::brokenBond& b : bonds.broken())
     {
-        const label i = b.first(), j = b.second();
+        const label i = b.i, j = b.j;
 
         // The facet normal to the bond (not with fractureFlow off, or for
         // coincident particles): its aperture, area and plane
-        const vector delta = x[j] - x[i];
+        const vector& delta = b.delta;
         const scalar dist = mag(delta);
         const bool conducts = fractureFlow_ && dist >= VSMALL;
         scalar w = 0, a = 0;
         symmTensor plane(Zero);
         if (conducts)
         {
-            const scalar RA = 0.5*d[i], RB = 0.5*d[j];
+            const scalar RA = b.RA, RB = b.RB;
             w = rp::aperture(dist, RA, RB, residualAperture_);
             a = rp::facetArea(RA, RB);
             plane = symmTensor::I - sqr(delta/dist);
@@ -133,7 +133,7 @@ void Foam::bpm::permeabilityModels::bondedRock::update
 
         for (const label end : {i, j})
         {
-            if (end >= nWeighted)
+            if (end < 0 || end >= nWeighted)
             {
                 continue;
             }

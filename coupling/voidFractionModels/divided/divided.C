@@ -231,7 +231,9 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
     // the mesh, on every processor, and every processor holding some of
     // them spreads the particle's momentum over its own cells (the
     // particles' forces are summed over the processors before the
-    // exchange: couplingParticles::sumOverProcessors). A particle coupled
+    // exchange: couplingParticles::sumOverProcessors; with the decomposed
+    // DEM the sums are over the particle's copies, which every processor
+    // its points reach holds). A particle coupled
     // by no processor (centre outside the whole mesh) has no entries, as in
     // serial
     labelList nInAll(nIn);
@@ -242,10 +244,8 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
         {
             coupledAll[i] = (cell[i] >= 0);
         }
-        Pstream::listCombineGather(nInAll, plusEqOp<label>());
-        Pstream::listCombineScatter(nInAll);
-        Pstream::listCombineGather(coupledAll, plusEqOp<label>());
-        Pstream::listCombineScatter(coupledAll);
+        particles.sumOverCopies(nInAll);
+        particles.sumOverCopies(coupledAll);
     }
 
     weights_.clear();

@@ -242,6 +242,10 @@ public:
     //- This rank's own particles (all when not decomposed)
     std::size_t nOwned() const { return comm_ ? nOwned_ : p_.size(); }
     double ghostShell() const { return shell_; }
+    //- The ghost shell decompose() takes by default: 2 rMax + skin + the
+    //  bond's gap tolerance [m] (a caller whose boxes overlap by e, such as
+    //  a fluid decomposition's, passes this + e)
+    double defaultGhostShell() const;
 
     //- Collective: every rank's own particles, sorted by id, on every rank
     Particles gatherParticles() const;

@@ -357,16 +357,9 @@ void World::decompose
         }
     }
     const std::size_t n = p_.size();
-    double rMin = 1.0, rMax = 1.0;
-    if (n)
-    {
-        rMin = *std::min_element(p_.radius.begin(), p_.radius.end());
-        rMax = *std::max_element(p_.radius.begin(), p_.radius.end());
-    }
-    const double skin = integration_.skin > 0 ? integration_.skin : 0.5*rMin;
     if (!(shell > 0))
     {
-        shell = 2.0*rMax + skin + std::max(0.0, bond_.gapTolerance);
+        shell = defaultGhostShell();
     }
     if (d.thinnest() < shell)
     {
@@ -389,6 +382,19 @@ void World::decompose
     bonds_.compact();
     redistribute(true);
     valid_ = false;
+}
+
+
+double World::defaultGhostShell() const
+{
+    double rMin = 1.0, rMax = 1.0;
+    if (!p_.radius.empty())
+    {
+        rMin = *std::min_element(p_.radius.begin(), p_.radius.end());
+        rMax = *std::max_element(p_.radius.begin(), p_.radius.end());
+    }
+    const double skin = integration_.skin > 0 ? integration_.skin : 0.5*rMin;
+    return 2.0*rMax + skin + std::max(0.0, bond_.gapTolerance);
 }
 
 

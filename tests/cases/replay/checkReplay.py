@@ -206,12 +206,20 @@ for case, decomposed, fmt in (("serial", False, "binary"),
            " (|error| %.1e m)" % (case, worst))
 
 # ---- decomposed against serial ---------------------------------------------
-# The same case on 2 processors couples as the serial run: the fluid
-# forces of the first write (8e-05 s, before any break) agree to 1e-11
-# relative (measured 8e-14: the parallel sums of the pressure solve), the
-# positions bit for bit; then breaks amplify round-off (measured 6e-10 at
-# 0.24 ms, 3e-5 at 0.32 ms), so the end is compared by its break count,
-# within 3 (a tenth; measured equal, 36)
+# The same case on 2 processors, the DEM decomposed (each processor the
+# particles of its half and ghosts), couples as the serial run. Not bit for
+# bit: the decomposed DEM sums a particle's forces in another order, and
+# the sample's local damping (0.7) turns that round-off into differences
+# wherever a velocity component passes through zero (sgn v). Measured at
+# the first write (8e-05 s, 178 DEM steps, before any break): positions
+# 5.6e-9 m apart (6e-6 of rMin), fluid forces 1.6e-3 relative; the DEM
+# alone (couplingProperties fluid off) differs by as much (2.2e-9 m at
+# 4e-05 s), and the replicated DEM (demDecomposition replicated) is bit
+# for bit. Bounds: positions 1e-7 m (1e-4 of rMin), forces 2e-2 relative;
+# a coupling fault is far beyond (a particle's force from one processor
+# only, or counted twice: up to 100 %). Then breaks amplify the differences,
+# so the end is compared by its break count, within 3 (a tenth; measured
+# 34 against 36)
 def state(root, t):
     f = h5py.File("%s/%s/uniform/dem.h5" % (root, t), "r")
     o = np.argsort(f["particles/id"][:])
@@ -221,9 +229,10 @@ def state(root, t):
 _, xs, Fs = state("serial", "8e-05")
 _, xp, Fp = state("decomposed/processor0", "8e-05")
 rel = float(np.abs(Fp - Fs).max()/np.abs(Fs).max())
-expect(rel < 1e-11 and np.array_equal(xs, xp),
+dx = float(np.abs(xp - xs).max())
+expect(rel < 2e-2 and dx < 1e-7,
        "decomposed: first write's fluid forces as serial's (%.1e relative),"
-       " positions bit for bit" % rel)
+       " positions (%.1e m)" % (rel, dx))
 ls, lp = lastState("serial"), lastState("decomposed/processor0")
 ns = h5py.File(ls + "/uniform/dem.h5", "r")["breaks/time"].shape[0]
 nd = h5py.File(lp + "/uniform/dem.h5", "r")["breaks/time"].shape[0]
