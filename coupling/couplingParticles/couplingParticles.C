@@ -90,7 +90,7 @@ Foam::label Foam::bpm::couplingParticles::locate
 Foam::bpm::couplingParticles::couplingParticles(const fvMesh& mesh)
 :
     mesh_(mesh),
-    bounds_(mesh.bounds()),
+    bounds_(mesh.points(), false),
     world_(nullptr),
     nOwn_(0),
     nHint_(0),

@@ -81,7 +81,8 @@ class couplingParticles
 
         const fvMesh& mesh_;
 
-        //- Bounding box of the mesh (a static mesh)
+        //- Bounding box of this processor's mesh (a static mesh; not
+        //  polyMesh::bounds(), the whole mesh's in parallel)
         const boundBox bounds_;
 
         //- The decomposed DEM of the last update (its copies' sums); null:

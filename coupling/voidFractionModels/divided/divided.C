@@ -56,7 +56,7 @@ Foam::label Foam::bpm::voidFractionModels::divided::locate
         }
     }
 
-    return mesh_.bounds().contains(p) ? mesh_.findCell(p) : -1;
+    return bounds_.contains(p) ? mesh_.findCell(p) : -1;
 }
 
 
@@ -95,7 +95,8 @@ Foam::bpm::voidFractionModels::divided::divided
 :
     voidFractionModel(coeffs, mesh),
     pointsPerDiameter_(coeffs.getOrDefault<label>("pointsPerDiameter", 4)),
-    minVoidFraction_(readMinVoidFraction(coeffs))
+    minVoidFraction_(readMinVoidFraction(coeffs)),
+    bounds_(mesh.points(), false)
 {
     if (pointsPerDiameter_ < 2 || pointsPerDiameter_ > 10)
     {
@@ -152,7 +153,7 @@ void Foam::bpm::voidFractionModels::divided::setVoidFraction
     const label nParticles = cell.size();
     const bool parallel = Pstream::parRun();
 
-    const boundBox& bounds = mesh_.bounds();
+    const boundBox& bounds = bounds_;
 
     // Each particle's cells and point counts in this processor's mesh
     // (rows: particle i owns start[i] to start[i+1]-1); whole: the sphere

@@ -75,6 +75,7 @@ SourceFiles
 #define bpmVoidFractionModelsDivided_H
 
 #include "voidFractionModel.H"
+#include "boundBox.H"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -100,6 +101,11 @@ class divided
 
         //- Lower clip of the void fraction [-]
         const scalar minVoidFraction_;
+
+        //- Bounding box of this processor's mesh (polyMesh::bounds() is
+        //  the whole mesh's in parallel): a point outside it is in no
+        //  cell here, without a mesh search
+        const boundBox bounds_;
 
         //- Offsets of the points from the centre, in radii
         List<vector> offsets_;
