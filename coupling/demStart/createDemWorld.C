@@ -87,6 +87,63 @@ void readSample
 
     dem::io::readState(world, sampleFile);
 
+    // The sample's parameters apply (its bonds' strengths were drawn from
+    // them): say so for every entry of demProperties that differs
+    {
+        DynamicList<string> differ;
+        const auto compare = [&differ]
+        (
+            const char* entry, const double mine, const double sample
+        )
+        {
+            if (!(mag(mine - sample) <= 1e-12*max(mag(mine), mag(sample))))
+            {
+                differ.append
+                (
+                    string(entry) + " " + Foam::name(mine) + " (the sample's "
+                  + Foam::name(sample) + ")"
+                );
+            }
+        };
+        const dem::IntegrationParameters& ip = properties.integration();
+        const dem::IntegrationParameters& is = world.integration();
+        compare("integration/damping", ip.damping, is.damping);
+        compare("integration/safety", ip.safety, is.safety);
+        compare("integration/timeStep", ip.timeStep, is.timeStep);
+        compare("integration/densityScaling", ip.densityScaling, is.densityScaling);
+        for (direction d = 0; d < 3; ++d)
+        {
+            compare("gravity", ip.gravity[d], is.gravity[d]);
+        }
+        const dem::ContactParameters& cp = properties.contact();
+        const dem::ContactParameters& cs = world.contactParameters();
+        compare("contact/modulus", cp.modulus, cs.modulus);
+        compare("contact/stiffnessRatio", cp.stiffnessRatio, cs.stiffnessRatio);
+        compare("contact/friction", cp.friction, cs.friction);
+        compare("contact/rollingFriction", cp.rollingFriction, cs.rollingFriction);
+        const dem::BondParameters& bp = properties.bond();
+        const dem::BondParameters& bs = world.bondParameters();
+        compare("bond/modulus", bp.modulus, bs.modulus);
+        compare("bond/stiffnessRatio", bp.stiffnessRatio, bs.stiffnessRatio);
+        compare("bond/tensileStrength", bp.tensileStrength, bs.tensileStrength);
+        compare("bond/cohesion", bp.cohesion, bs.cohesion);
+        compare("bond/momentFactor", bp.momentFactor, bs.momentFactor);
+        if (differ.size())
+        {
+            OSstream& os = WarningInFunction;
+            os  << "demProperties' entries differ from the sample "
+                << sampleFile << "'s, whose parameters the run uses"
+                << " (sampleFile: the sample was generated, and its bonds'"
+                << " strengths drawn, with them; bpmGenerateSample makes a"
+                << " sample with new ones):" << nl;
+            for (const string& d : differ)
+            {
+                os  << "        " << d.c_str() << nl;
+            }
+            os  << endl;
+        }
+    }
+
     if (properties.stages().bondAtStart())
     {
         Info<< "    (bondAtStart ignored: the sample is bonded already)"
