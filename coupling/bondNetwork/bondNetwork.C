@@ -132,8 +132,9 @@ void Foam::bpm::bondNetwork::update(const dem::World& world)
     // zero; every processor has the same break log)
     const label nOwn = label(world.nOwned());
     const label nEvents = label(breaks.size());
-    vectorField xA(nEvents, Zero), xB(nEvents, Zero);
-    scalarField rA(nEvents, Zero), rB(nEvents, Zero);
+    // Event k's particles A and B: entries 2k and 2k + 1
+    vectorField xAB(2*nEvents, Zero);
+    scalarField rAB(2*nEvents, Zero);
     for (label k = 0; k < nEvents; ++k)
     {
         const auto& e = breaks[k];
@@ -141,34 +142,27 @@ void Foam::bpm::bondNetwork::update(const dem::World& world)
         {
             continue;
         }
-        const auto a = indexOf.cfind(label(e.idA));
-        const auto b = indexOf.cfind(label(e.idB));
-        if (a.found() && *a < nOwn)
+        for (const label end : {0, 1})
         {
-            xA[k] = toFoam(P.x[*a]);
-            rA[k] = P.radius[*a];
-        }
-        if (b.found() && *b < nOwn)
-        {
-            xB[k] = toFoam(P.x[*b]);
-            rB[k] = P.radius[*b];
+            const auto i = indexOf.cfind(label(end ? e.idB : e.idA));
+            if (i.found() && *i < nOwn)
+            {
+                xAB[2*k + end] = toFoam(P.x[*i]);
+                rAB[2*k + end] = P.radius[*i];
+            }
         }
     }
-    Pstream::listCombineGather(xA, plusEqOp<vector>());
-    Pstream::listCombineScatter(xA);
-    Pstream::listCombineGather(xB, plusEqOp<vector>());
-    Pstream::listCombineScatter(xB);
-    Pstream::listCombineGather(rA, plusEqOp<scalar>());
-    Pstream::listCombineScatter(rA);
-    Pstream::listCombineGather(rB, plusEqOp<scalar>());
-    Pstream::listCombineScatter(rB);
+    Pstream::listCombineGather(xAB, plusEqOp<vector>());
+    Pstream::listCombineScatter(xAB);
+    Pstream::listCombineGather(rAB, plusEqOp<scalar>());
+    Pstream::listCombineScatter(rAB);
 
     label nBroken = 0;
     for (label k = 0; k < nEvents; ++k)
     {
         const auto& e = breaks[k];
         // Both particles still somewhere (radius > 0), one of them here
-        if (!e.last || !(rA[k] > 0) || !(rB[k] > 0))
+        if (!e.last || !(rAB[2*k] > 0) || !(rAB[2*k + 1] > 0))
         {
             continue;
         }
@@ -181,9 +175,9 @@ void Foam::bpm::bondNetwork::update(const dem::World& world)
         brokenBond& bb = broken_[nBroken++];
         bb.i = a.found() ? *a : -1;
         bb.j = b.found() ? *b : -1;
-        bb.delta = xB[k] - xA[k];
-        bb.RA = rA[k];
-        bb.RB = rB[k];
+        bb.delta = xAB[2*k + 1] - xAB[2*k];
+        bb.RA = rAB[2*k];
+        bb.RB = rAB[2*k + 1];
     }
     broken_.setSize(nBroken);
 }

@@ -211,65 +211,73 @@ void Foam::bpm::couplingParticles::keepLowestCopy(labelList& cells) const
 }
 
 
-void Foam::bpm::couplingParticles::sumOverCopies(labelList& values) const
+namespace
 {
-    if (world_)
+
+//- The replicated DEM's sum of a per-particle list over the processors,
+//  computed on the master and sent to all: the same bits on every one
+template<class Type>
+void sumOverProcessorLists(Foam::List<Type>& values)
+{
+    if (Foam::Pstream::parRun())
     {
-        std::vector<double> a(values.begin(), values.end());
-        world_->sumOverCopies(a);
-        forAll(values, i)
-        {
-            values[i] = label(std::lround(a[i]));
-        }
-    }
-    else if (Pstream::parRun())
-    {
-        Pstream::listCombineGather(values, plusEqOp<label>());
-        Pstream::listCombineScatter(values);
+        Foam::Pstream::listCombineGather(values, Foam::plusEqOp<Type>());
+        Foam::Pstream::listCombineScatter(values);
     }
 }
+
+} // End anonymous namespace
 
 
 void Foam::bpm::couplingParticles::sumOverCopies(scalarField& values) const
 {
-    if (world_)
+    if (!world_)
     {
-        std::vector<double> a(values.begin(), values.end());
-        world_->sumOverCopies(a);
-        forAll(values, i)
-        {
-            values[i] = a[i];
-        }
+        sumOverProcessorLists(values);
+        return;
     }
-    else if (Pstream::parRun())
+    std::vector<double> a(values.begin(), values.end());
+    world_->sumOverCopies(a);
+    std::copy(a.begin(), a.end(), values.begin());
+}
+
+
+void Foam::bpm::couplingParticles::sumOverCopies(labelList& values) const
+{
+    if (!world_)
     {
-        // The sum computed on the master and sent to all: the same bits on
-        // every processor
-        Pstream::listCombineGather(values, plusEqOp<scalar>());
-        Pstream::listCombineScatter(values);
+        sumOverProcessorLists(values);
+        return;
+    }
+    scalarField a(values.size());
+    forAll(values, i)
+    {
+        a[i] = values[i];
+    }
+    sumOverCopies(a);
+    forAll(values, i)
+    {
+        values[i] = label(std::lround(a[i]));
     }
 }
 
 
 void Foam::bpm::couplingParticles::sumOverCopies(vectorField& values) const
 {
-    if (world_)
+    if (!world_)
     {
-        std::vector<dem::Vec3> a(values.size());
-        forAll(values, i)
-        {
-            a[i] = toDem(values[i]);
-        }
-        world_->sumOverCopies(a);
-        forAll(values, i)
-        {
-            values[i] = toFoam(a[i]);
-        }
+        sumOverProcessorLists(values);
+        return;
     }
-    else if (Pstream::parRun())
+    std::vector<dem::Vec3> a(values.size());
+    forAll(values, i)
     {
-        Pstream::listCombineGather(values, plusEqOp<vector>());
-        Pstream::listCombineScatter(values);
+        a[i] = toDem(values[i]);
+    }
+    world_->sumOverCopies(a);
+    forAll(values, i)
+    {
+        values[i] = toFoam(a[i]);
     }
 }
 

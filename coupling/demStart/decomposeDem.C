@@ -45,13 +45,13 @@ Foam::IOdictionary decomposeParDict(const Foam::Time& runTime)
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * //
 
-bool Foam::bpm::demDecomposed(const Time& runTime)
+bool Foam::bpm::decomposeDem(const fvMesh& mesh, dem::World& world)
 {
     if (!Pstream::parRun())
     {
         return false;
     }
-    const IOdictionary dict(decomposeParDict(runTime));
+    const IOdictionary dict(decomposeParDict(mesh.time()));
     const word mode(dict.getOrDefault<word>("demDecomposition", "decomposed"));
     if (mode != "decomposed" && mode != "replicated")
     {
@@ -61,14 +61,10 @@ bool Foam::bpm::demDecomposed(const Time& runTime)
             << " mesh's box, the default) or replicated (every processor"
             << " runs the whole DEM)" << nl << exit(FatalIOError);
     }
-    return mode == "decomposed";
-}
-
-
-void Foam::bpm::decomposeDem(const fvMesh& mesh, dem::World& world)
-{
-    const Time& runTime = mesh.time();
-    const IOdictionary dict(decomposeParDict(runTime));
+    if (mode == "replicated")
+    {
+        return false;
+    }
     const label nProcs = Pstream::nProcs();
 
     const word method(dict.get<word>("method"));
@@ -199,6 +195,7 @@ void Foam::bpm::decomposeDem(const fvMesh& mesh, dem::World& world)
         Info<< ' ' << nOwn[r] << '/' << nGhost[r];
     }
     Info<< endl;
+    return true;
 }
 
 

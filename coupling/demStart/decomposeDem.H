@@ -5,7 +5,6 @@ License
     This file is part of bpmFoam, distributed under GPL-3.0-or-later.
 
 Function
-    Foam::bpm::demDecomposed
     Foam::bpm::decomposeDem
     Foam::bpm::gatherDem
 
@@ -60,13 +59,12 @@ namespace Foam
 namespace bpm
 {
 
-//- In a parallel run, whether the DEM is decomposed (decomposeParDict's
-//  demDecomposition, default decomposed); false in a serial run
-bool demDecomposed(const Time& runTime);
-
-//- Decompose world (the whole world, the same on every processor) over
-//  the processors, each one's DEM box holding its mesh. Collective.
-void decomposeDem(const fvMesh& mesh, dem::World& world);
+//- In a parallel run with decomposeParDict's demDecomposition decomposed
+//  (the default), decompose world (the whole world, the same on every
+//  processor) over the processors, each one's DEM box holding its mesh,
+//  and return true. Collective. Serial or replicated: false, world as it
+//  was.
+bool decomposeDem(const fvMesh& mesh, dem::World& world);
 
 //- Collective: the whole of a decomposed world as a serial World (a copy
 //  of world when not decomposed)

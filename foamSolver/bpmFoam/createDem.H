@@ -55,10 +55,7 @@ scalar demEscapeMargin = 0;
 // In parallel the DEM is decomposed to the processor meshes (the default;
 // decomposeParDict's demDecomposition replicated: every processor runs the
 // whole DEM; coupling/demStart/decomposeDem.H)
-if (bpm::demDecomposed(runTime))
-{
-    bpm::decomposeDem(mesh, demWorld);
-}
+bpm::decomposeDem(mesh, demWorld);
 
 // The DEM's particles: with the decomposed DEM, the processors' own summed
 const auto demParticleCount = [&demWorld]()

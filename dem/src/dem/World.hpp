@@ -388,6 +388,10 @@ private:
     //- Each ghost's value added to its owner's
     void addGhostValues(std::vector<double>& a);
     void addGhostValues(std::vector<Vec3>& a);
+    //- Each particle's values combined over its copies by op(own, ghost),
+    //  the result on every copy (sumOverCopies, minOverCopies)
+    template<class Op, class T>
+    void combineOverCopies(Op op, std::vector<T>& a) const;
     //- Stable Morton order of the first n particles
     std::vector<std::int32_t> mortonOrder(std::size_t n) const;
 

@@ -849,7 +849,8 @@ Particles World::gatherParticles() const
 }
 
 
-void World::sumOverCopies(std::vector<double>& a) const
+template<class Op, class T>
+void World::combineOverCopies(Op op, std::vector<T>& a) const
 {
     if (!comm_)
     {
@@ -857,38 +858,26 @@ void World::sumOverCopies(std::vector<double>& a) const
     }
     checkCopies(a.size(), p_.size());
     const Stopwatch clock(stats_.communicationSeconds);
-    addToOwners(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a);
+    combineToOwners(op, *comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a);
     forwardToGhosts(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a);
+}
+
+
+void World::sumOverCopies(std::vector<double>& a) const
+{
+    combineOverCopies([](double& x, double y) { x += y; }, a);
 }
 
 
 void World::sumOverCopies(std::vector<Vec3>& a) const
 {
-    if (!comm_)
-    {
-        return;
-    }
-    checkCopies(a.size(), p_.size());
-    const Stopwatch clock(stats_.communicationSeconds);
-    addToOwners(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a);
-    forwardToGhosts(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a);
+    combineOverCopies([](Vec3& x, const Vec3& y) { x += y; }, a);
 }
 
 
 void World::minOverCopies(std::vector<double>& a) const
 {
-    if (!comm_)
-    {
-        return;
-    }
-    checkCopies(a.size(), p_.size());
-    const Stopwatch clock(stats_.communicationSeconds);
-    combineToOwners
-    (
-        [](double& x, double y) { x = std::min(x, y); },
-        *comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a
-    );
-    forwardToGhosts(*comm_, ghostSend_, ghostBegin_, sendBuffers_, recvBuffers_, a);
+    combineOverCopies([](double& x, double y) { x = std::min(x, y); }, a);
 }
 
 
