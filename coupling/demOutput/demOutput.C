@@ -42,7 +42,9 @@ void Foam::bpm::demOutput::writeFileHeader()
         os,
         "time: DEM time [s]; x y z: bond centre [m]; mode: 0 tension,"
         " 1 shear; pressure: fluid p in the cell of the centre [Pa]"
-        " (0 without fluid or outside the mesh)"
+        " (0 without fluid or outside the mesh); element: the flat-joint"
+        " element that broke (-1: a whole bond); last: 1 when the bond"
+        " has no bonded element left (a bond break), 0 for a partial break"
     );
     writeCommented(os, "time");
     writeTabbed(os, "x");
@@ -50,6 +52,8 @@ void Foam::bpm::demOutput::writeFileHeader()
     writeTabbed(os, "z");
     writeTabbed(os, "mode");
     writeTabbed(os, "pressure");
+    writeTabbed(os, "element");
+    writeTabbed(os, "last");
     os  << endl;
 }
 
@@ -262,6 +266,12 @@ void Foam::bpm::demOutput::writeBreaks(const dem::World& world) const
         np
     );
     IOField<label> event(cloud.fieldIOobject("event", IOobject::NO_READ), np);
+    IOField<label> element
+    (
+        cloud.fieldIOobject("element", IOobject::NO_READ),
+        np
+    );
+    IOField<label> last(cloud.fieldIOobject("last", IOobject::NO_READ), np);
 
     forAll(which, j)
     {
@@ -270,6 +280,8 @@ void Foam::bpm::demOutput::writeBreaks(const dem::World& world) const
         mode[j] = label(events[k].mode);
         pressure[j] = breakPressure_[k];
         event[j] = k;
+        element[j] = label(events[k].element);
+        last[j] = label(events[k].last);
     }
 
     cloud.write(valid);
@@ -277,6 +289,8 @@ void Foam::bpm::demOutput::writeBreaks(const dem::World& world) const
     mode.write(valid);
     pressure.write(valid);
     event.write(valid);
+    element.write(valid);
+    last.write(valid);
 }
 
 
@@ -351,7 +365,8 @@ void Foam::bpm::demOutput::collectBreaks(const dem::World& world)
             const dem::BreakEvent& ev = events[n0 + k];
             os  << ev.time << tab << ev.centre.x << tab << ev.centre.y
                 << tab << ev.centre.z << tab << label(ev.mode) << tab
-                << breakPressure_[n0 + k] << endl;
+                << breakPressure_[n0 + k] << tab << label(ev.element)
+                << tab << label(ev.last) << endl;
         }
     }
 }

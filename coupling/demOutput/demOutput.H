@@ -37,11 +37,16 @@ Description
               value the DEM sub-cycle of the break saw [Pa] (0 without
               the fluid)
     event     index of the break in libdem's list (0-based)
+    element   flat joints: the element of the face that broke; -1 for a
+              whole bond (a parallel bond)
+    last      1 when the bond has no bonded element left (a bond break:
+              every parallel-bond break), 0 for a partial break of a
+              flat-joint face
     \endverbatim
 
     postProcessing/dem/<startTime>/breaks.dat: one row per break of this
     run (those outside the mesh too, with pressure 0), columns
-    time x y z mode pressure.
+    time x y z mode pressure element last.
 
     The pressure of a break is taken when the solver collects the new
     breaks: right after the DEM sub-cycle (couple.H, before the fluid is

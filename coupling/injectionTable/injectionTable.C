@@ -503,7 +503,9 @@ Foam::label Foam::bpm::injectionTable::injectionBreaks
     const auto& breaks = world.breaks();
     for (; nCounted_ < breaks.size(); ++nCounted_)
     {
-        if (breaks[nCounted_].pressure > 0)
+        // Bond breaks only: a flat-joint element that leaves its face
+        // bonded is not one (dem::BreakEvent::last)
+        if (breaks[nCounted_].pressure > 0 && breaks[nCounted_].last)
         {
             if (nInjectionBreaks_ == 0)
             {

@@ -20,7 +20,9 @@ Description
     stress: compressive normal stress on the wall [Pa];
     position: coordinate of the wall plane along its normal's axis [m];
     stage: 1-based index of the loading stage (0: none);
-    bonds: intact bonds; broken, tension, shear: cumulative break counts.
+    bonds: intact bonds; broken, tension, shear: cumulative bond breaks
+    (flat joints: faces whose last bonded element broke; the partial breaks
+    are in the break log and postProcessing/dem/<startTime>/breaks.dat).
 
     Written by the master process only.
 

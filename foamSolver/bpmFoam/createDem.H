@@ -84,10 +84,34 @@ if (demWorld.timeStep() > runTime.deltaTValue())
 
 bpm::wallsTable demWallsTable(runTime, bpm::boxWallNames());
 
-// Cumulative break counts by mode, and how many events have been counted
+// Cumulative bond breaks by mode (events that leave the bond with no
+// bonded element: every parallel-bond break, a flat-joint face's last
+// element), partial breaks of flat-joint faces, and how many events have
+// been counted
 label nDemTension = 0;
 label nDemShear = 0;
+label nDemPartial = 0;
 std::size_t nDemEventsCounted = 0;
+const auto countDemBreaks = [&]()
+{
+    const auto& events = demWorld.breaks();
+    for (; nDemEventsCounted < events.size(); ++nDemEventsCounted)
+    {
+        const dem::BreakEvent& e = events[nDemEventsCounted];
+        if (!e.last)
+        {
+            ++nDemPartial;
+        }
+        else if (e.mode == dem::models::BreakMode::tension)
+        {
+            ++nDemTension;
+        }
+        else
+        {
+            ++nDemShear;
+        }
+    }
+};
 
 // Steps and seconds of the DEM since the start
 std::uint64_t nDemStepsTotal = 0;
@@ -97,21 +121,7 @@ double demSeconds = 0;
 const auto loopClockStart = std::chrono::steady_clock::now();
 
 // Breaks restored with the state count as before
-for (; nDemEventsCounted < demWorld.breaks().size(); ++nDemEventsCounted)
-{
-    if
-    (
-        demWorld.breaks()[nDemEventsCounted].mode
-     == dem::models::BreakMode::tension
-    )
-    {
-        ++nDemTension;
-    }
-    else
-    {
-        ++nDemShear;
-    }
-}
+countDemBreaks();
 
 // The row of the start time: at a restart it is the previous run's last
 if (!demRestart)

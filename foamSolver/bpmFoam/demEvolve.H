@@ -72,18 +72,7 @@
     nDemStepsTotal += nSteps;
     demSeconds += seconds;
 
-    const auto& events = demWorld.breaks();
-    for (; nDemEventsCounted < events.size(); ++nDemEventsCounted)
-    {
-        if (events[nDemEventsCounted].mode == dem::models::BreakMode::tension)
-        {
-            ++nDemTension;
-        }
-        else
-        {
-            ++nDemShear;
-        }
-    }
+    countDemBreaks();
 
     // Remaining wall-clock time at the mean rate since the start
     const scalar elapsed = std::chrono::duration<double>
@@ -101,7 +90,13 @@
         << std::round(eta) << " s" << nl
         << "DEM: bonds " << label(demWorld.nBondsTotal()) << ", broken "
         << nDemTension + nDemShear << " (tension " << nDemTension
-        << ", shear " << nDemShear << ")" << nl
+        << ", shear " << nDemShear << ")";
+    if (nDemPartial)
+    {
+        Info<< ", partial (a flat-joint element, the face still bonded) "
+            << nDemPartial;
+    }
+    Info<< nl
         << "DEM: wall stress [Pa]";
 
     forAll(bpm::boxWallNames(), wi)

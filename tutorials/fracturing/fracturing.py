@@ -5,8 +5,10 @@ Run(case):
   breakdown()  plotInjection's breakdown.dat: {quantity: value}
   table()      bpmFoam's injection table breaks.dat (Time, boreholePressure,
                bonds, broken, tension, shear, pInitiation)
-  breaks()     the break log of the last DEM state, in time order:
-               {time, centre, pressure, mode}
+  breaks()     the bond breaks of the last DEM state's break log, in
+               time order: {time, centre, pressure, mode}; with flat
+               joints only the events that leave a face with no bonded
+               element (its /breaks/last 1), not the partial ones
   bore()       (x, y, radius) of the bore (demProperties sample/borehole)
   box()        (min, max) of the sample (demProperties sample)
   stresses()   (SH, Sh, Sv) [Pa]
@@ -108,6 +110,9 @@ class Run:
         with h5py.File(self.lastState(), "r") as f:
             g = f["breaks"]
             b = {k: g[k][:] for k in ("time", "centre", "pressure", "mode")}
+            last = g["last"][:] if "last" in g else np.ones(len(b["time"]))
+        whole = last != 0
+        b = {k: v[whole] for k, v in b.items()}
         order = np.argsort(b["time"], kind="stable")
         return {k: v[order] for k, v in b.items()}
 

@@ -445,6 +445,7 @@ int main(int argc, char *argv[])
     settings.qMin = calib.ratioMin;
     settings.qMax = calib.ratioMax;
     settings.fixedRatio = calib.knob == bpm::ratioKnob::none;
+    settings.strengthFromT = calib.strengthFromT;
     settings.bDefault = calib.bDefault;
     settings.bMin = calib.bMin;
     settings.bMax = calib.bMax;
@@ -678,12 +679,24 @@ int main(int argc, char *argv[])
             !settings.fixedRatio
          && next.q == k.q
          && (k.q == settings.qMin || k.q == settings.qMax);
-        if (okE && okNu && okUCS && okRho && (atBound || settings.fixedRatio))
+        const bool okStrength = settings.strengthFromT ? okT : okUCS;
+        if
+        (
+            okE && okNu && okStrength && okRho
+         && (atBound || settings.fixedRatio)
+        )
         {
+            const std::string matched =
+                settings.strengthFromT ? "E, nu, T matched; " : "E, nu, UCS matched; ";
+            const std::string missed =
+                settings.strengthFromT ? "UCS not reached" : "T not reached";
             status =
-                settings.fixedRatio
-              ? "E, nu, UCS matched; ratio not calibrated (ratioKnob none)"
-              : "E, nu, UCS matched; ratio knob at its bound, T not reached";
+                matched
+              + (
+                    settings.fixedRatio
+                  ? "ratio not calibrated (ratioKnob none)"
+                  : "ratio knob at its bound, " + missed
+                );
             Info<< "    " << status.c_str() << nl << endl;
             break;
         }

@@ -120,6 +120,20 @@ Foam::bpm::calibrationProperties::calibrationProperties(const Time& runTime)
             << exit(FatalIOError);
     }
 
+    const word strengthTarget
+    (
+        getOrDefault<word>("strengthTarget", "UCS")
+    );
+    if (strengthTarget != "UCS" && strengthTarget != "tensileStrength")
+    {
+        FatalIOErrorInFunction(*this)
+            << "Entry 'strengthTarget' in dictionary " << name()
+            << " has value " << strengthTarget << "; expected UCS or"
+            << " tensileStrength (the strength the bond strengths' scale"
+            << " follows)" << nl << exit(FatalIOError);
+    }
+    strengthFromT = (strengthTarget == "tensileStrength");
+
     maxIterations = getOrDefault<label>("maxIterations", 10);
     if (maxIterations < 1)
     {

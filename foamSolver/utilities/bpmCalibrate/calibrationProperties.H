@@ -18,6 +18,8 @@ Description
 Usage
     \verbatim
     tensileTest     directTension;      // | brazilian: which test gives T
+    strengthTarget  UCS;                // | tensileStrength: the strength
+                                        // matched if UCS/T cannot be
     maxIterations   10;
     ratioKnob       cohesionRatio;      // moves UCS/T: tau_c/sigma_c
 
@@ -63,6 +65,7 @@ Usage
         targets/youngModulus, poissonRatio, UCS, tensileStrength | value > 0, tolerance > 0 | yes |
         targets/density   | bulk density rho_p (1 - n) [kg/m3] | no | not calibrated
         tensileTest       | directTension or brazilian          | no | directTension
+        strengthTarget    | UCS or tensileStrength: which strength the strengths' scale follows (both when the ratio is reached) | no | UCS
         maxIterations     | >= 1                                | no | 10
         ratioKnob         | cohesionRatio (c/sigma_c = tau_c/sigma_c at phi 0), momentFactor (beta), strengthCoV (std/mean of the strengths), or none | no | cohesionRatio
         start entries     | > 0                                 | no | demProperties
@@ -138,6 +141,10 @@ public:
         calibrationTarget density;
 
         dem::LabTestType tensileTest = dem::LabTestType::directTension;
+
+        //- The strengths' scale follows T (strengthTarget tensileStrength)
+        //  instead of UCS
+        bool strengthFromT = false;
         label maxIterations = 10;
         ratioKnob knob = ratioKnob::cohesionRatio;
 

@@ -45,7 +45,13 @@ Description
 
     Targets (_t) are E, nu, UCS and T (R_t = UCS_t/T_t). When the ratio knob
     is at a bound and R still misses R_t, q stays there and s keeps
-    matching UCS: T then misses its target by R/R_t.
+    matching UCS: T then misses its target by R/R_t. With strengthFromT
+    (calibrationProperties strengthTarget tensileStrength) s matches T
+    instead, and UCS misses by R/R_t:
+
+      T:   s'  = s (T_t/T) exp(-(d - b) (ln q' - ln q))
+
+    (ln(T/s) = ln(UCS/s) - ln R, so its slope in ln q is d - b).
 
 SourceFiles
     (header only)
@@ -102,6 +108,10 @@ struct updateSettings
 
     //- If set, q is not updated (the ratio is not calibrated)
     bool fixedRatio = false;
+
+    //- If set, s follows T instead of UCS (the strength that is matched
+    //  when the ratio cannot be)
+    bool strengthFromT = false;
 };
 
 //- The slopes used for the last update (reported)
@@ -203,9 +213,11 @@ inline knobs update
         );
         next.q = clamp(last.q*std::exp(dlnq), set.qMin, set.qMax);
     }
+    const double dlnq = std::log(next.q) - std::log(last.q);
     next.s =
-        last.s*(target.UCS/now.UCS)
-       *std::exp(-used.d*(std::log(next.q) - std::log(last.q)));
+        set.strengthFromT
+      ? last.s*(target.T/now.T)*std::exp(-(used.d - used.b)*dlnq)
+      : last.s*(target.UCS/now.UCS)*std::exp(-used.d*dlnq);
 
     return next;
 }

@@ -129,12 +129,27 @@ int main(int argc, char *argv[])
         }
         dem::World world(bpm::emptyDemWorld());
         bpm::readDemState(world, file);
+        // Bond breaks: a flat-joint element that leaves its face bonded
+        // is not a crack of its own (dem::BreakEvent::last)
+        label nPartial = 0;
         for (const dem::BreakEvent& b : world.breaks())
         {
-            points.push_back(b.centre);
+            if (b.last)
+            {
+                points.push_back(b.centre);
+            }
+            else
+            {
+                ++nPartial;
+            }
         }
-        Info<< "Broken bonds: " << label(points.size()) << " in " << file
-            << nl;
+        Info<< "Broken bonds: " << label(points.size()) << " in " << file;
+        if (nPartial)
+        {
+            Info<< " (and " << nPartial << " partial flat-joint breaks,"
+                << " not counted)";
+        }
+        Info<< nl;
 
         const auto& W = world.walls();
         if (W.size() >= std::size_t(dem::nBoxWalls))
