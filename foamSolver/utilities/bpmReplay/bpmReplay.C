@@ -40,6 +40,12 @@ Description
         event         index in libdem's break log (-1 microcrack)
         normal        bond normal, particle idA -> idB
         idA, idB      the particles' persistent ids (-1 microcrack)
+        element       flat joints: the element of the face that broke
+                      (-1: a whole bond, a microcrack)
+        last          1: the bond has no bonded element left (every
+                      parallel-bond break, a microcrack); 0: a partial
+                      break of a flat-joint face (threshold on it in
+                      ParaView to see the bond breaks alone)
     particles.vtp.series, particles/particles_<k>.vtp   (with -particles)
                                the particles of a write time: id, d, U,
                                F (fluid force), nBonds (intact bonds) and
@@ -599,6 +605,7 @@ int main(int argc, char *argv[])
             std::vector<dem::Vec3> x(n), normal(n, dem::Vec3{0, 0, 0});
             std::vector<double> time(n, tFirst), p(n, 0), pBore(n, 0);
             std::vector<std::int32_t> mode(n, -1), induced(n, 0);
+            std::vector<std::int32_t> element(n, -1), last(n, 1);
             std::vector<std::int64_t> event(n, -1), idA(n, -1), idB(n, -1);
             for (std::size_t i = 0; i < nMc; ++i)
             {
@@ -619,6 +626,8 @@ int main(int argc, char *argv[])
                 event[i] = e;
                 idA[i] = ev.idA;
                 idB[i] = ev.idB;
+                element[i] = ev.element;
+                last[i] = ev.last;
             }
 
             vtpFile vtp(x, ascii);
@@ -631,6 +640,8 @@ int main(int argc, char *argv[])
             vtp.array("normal", normal);
             vtp.array("idA", 1, idA);
             vtp.array("idB", 1, idB);
+            vtp.array("element", 1, element);
+            vtp.array("last", 1, last);
 
             names[k] = "brokenBonds/" + frameName("brokenBonds", k);
             times[k] = t;

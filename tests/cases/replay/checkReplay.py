@@ -102,7 +102,7 @@ def lastState(root):
 
 
 breakArrays = {"time", "mode", "pressure", "borePressure", "induced",
-               "event", "normal", "idA", "idB"}
+               "event", "normal", "idA", "idB", "element", "last"}
 cloudArrays = {"dem": {"d", "U", "F", "nBonds", "origId"},
                "brokenBonds": {"time", "mode", "pressure", "event"}}
 
@@ -168,8 +168,11 @@ for case, decomposed, fmt in (("serial", False, "binary"),
         expect(np.array_equal(arr["borePressure"], h["breaks/pressure"][:][ev])
                and np.array_equal(arr["mode"], h["breaks/mode"][:][ev])
                and np.array_equal(arr["induced"],
-                                  (h["breaks/pressure"][:][ev] > 0)),
-               "%s: bore pressure, mode, induced flag are dem.h5's" % case)
+                                  (h["breaks/pressure"][:][ev] > 0))
+               and np.array_equal(arr["element"], h["breaks/element"][:][ev])
+               and np.array_equal(arr["last"], h["breaks/last"][:][ev]),
+               "%s: bore pressure, mode, induced flag, element, last are"
+               " dem.h5's" % case)
         cl = lag["brokenBonds"][1]
         byEvent = dict(zip(cl["event"].astype(int), cl["pressure"]))
         pCloud = np.array([byEvent.get(e, 0.0) for e in ev])
