@@ -19,8 +19,8 @@ Description
     centre of the first bond break of the injection (the first break event
     recorded with a borehole pressure above 0; with flat joints the first
     whose face has no bonded element left, dem::BreakEvent::last: partial
-    breaks of a face count neither here nor in broken, tension, shear): the p_f of the paper's Eq 14
-    ("the pressure of the fluid cell at the crack initiation location").
+    breaks of a face count neither here nor in broken, tension, shear):
+    the p_f of the paper's Eq 14 ("the pressure of the fluid cell at the crack initiation location").
     nan until that break. The cell is found again from the DEM's break log
     on restart, so a restarted run writes the same column.
 
