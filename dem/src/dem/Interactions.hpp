@@ -6,7 +6,10 @@
 #include "dem/Vec3.hpp"
 #include "dem/models/ParallelBond.hpp"
 
+#include <algorithm>
 #include <cstdint>
+#include <utility>
+#include <vector>
 
 namespace dem
 {
@@ -33,6 +36,42 @@ struct BreakEvent
     std::int32_t element = -1;
     std::int32_t last = 1;
 };
+
+//- The break log's order, the same in a serial and a decomposed run:
+//  (time, idA, idB, element), with idA < idB
+inline bool breakOrder(const BreakEvent& a, const BreakEvent& b)
+{
+    if (a.time != b.time) return a.time < b.time;
+    if (a.idA != b.idA) return a.idA < b.idA;
+    if (a.idB != b.idB) return a.idB < b.idB;
+    return a.element < b.element;
+}
+
+//- Put the events log[from, end) of one step in the log's order: each
+//  one seen from its lower-id particle (idA < idB, the normal from A to
+//  B), then sorted by breakOrder. The pair kernel meets the bonds in the
+//  pair list's order, which follows the particles' current (Morton)
+//  indices, so without this the order within a step would depend on the
+//  re-sort and, decomposed, on the ranks.
+inline void orderBreaks(std::vector<BreakEvent>& log, std::size_t from)
+{
+    for (std::size_t k = from; k < log.size(); ++k)
+    {
+        BreakEvent& e = log[k];
+        if (e.idA > e.idB)
+        {
+            std::swap(e.idA, e.idB);
+            e.normal = -e.normal;
+        }
+    }
+    if (log.size() > from + 1)
+    {
+        std::stable_sort
+        (
+            log.begin() + std::ptrdiff_t(from), log.end(), breakOrder
+        );
+    }
+}
 
 //- A contact candidate: shear history and the pair's bond (or -1). The
 //  rolling-resistance moment, when that is on, is kept apart

@@ -520,6 +520,7 @@ void World::breakBond(std::size_t b, models::BreakMode mode)
             eventPressure_
         }
     );
+    orderBreaks(breaks_, breaks_.size() - 1);
     // A flat joint breaks whole: every element unbonded
     const std::size_t ne = std::size_t(bonds_.nElements());
     for (std::size_t k = b*ne; k < (b + 1)*ne; ++k)
@@ -922,12 +923,14 @@ void World::computeForces(double dt)
     const std::size_t n = p_.size();
     std::fill(p_.f.begin(), p_.f.begin() + n, Vec3{0, 0, 0});
     std::fill(p_.m.begin(), p_.m.begin() + n, Vec3{0, 0, 0});
+    const std::size_t nBreaks0 = breaks_.size();
     kernels::pairForces
     (
         p_, pairs_.rows(), pairs_.rolling(), bonds_, contactStiffness(),
         contact_,
         bond_.momentFactor, dt, time_, eventPressure_, breaks_
     );
+    orderBreaks(breaks_, nBreaks0);
     if (comm_)
     {
         addGhostForces();

@@ -249,9 +249,8 @@ public:
 
     //- Collective: every rank's own particles, sorted by id, on every rank
     Particles gatherParticles() const;
-    //- Collective: every rank's break events on every rank, sorted by
-    //  (time, idA, idB, element): within one step the order is not the
-    //  serial run's
+    //- Collective: every rank's break events on every rank, in the serial
+    //  run's order (breakOrder: time, then idA < idB, then element)
     std::vector<BreakEvent> gatherBreaks() const;
     //- Collective: the whole world's state on every rank, as a serial
     //  World would hold it (particles in id order, every list in those
@@ -312,6 +311,7 @@ public:
     //- Rolling-resistance moment on j of each pair [N m], row for row with
     //  pairs(); empty while contact rollingFriction is 0
     const std::vector<Vec3>& rollingMoments() const { return pairs_.rolling(); }
+    //- The break log, in breakOrder (time, then idA < idB, then element)
     const std::vector<BreakEvent>& breaks() const { return breaks_; }
     const std::vector<SymmetryPlane>& symmetryPlanes() const
     {

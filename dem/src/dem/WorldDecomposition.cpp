@@ -918,16 +918,10 @@ std::vector<BreakEvent> World::gatherBreaks() const
             all.push_back(rd.get<BreakEvent>());
         }
     }
+    // Each rank's events are in that order already (orderBreaks)
     std::stable_sort
     (
-        all.begin() + std::ptrdiff_t(breaksShared_), all.end(),
-        [](const BreakEvent& a, const BreakEvent& b)
-        {
-            if (a.time != b.time) return a.time < b.time;
-            if (a.idA != b.idA) return a.idA < b.idA;
-            if (a.idB != b.idB) return a.idB < b.idB;
-            return a.element < b.element;
-        }
+        all.begin() + std::ptrdiff_t(breaksShared_), all.end(), breakOrder
     );
     return all;
 }

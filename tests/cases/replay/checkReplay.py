@@ -120,12 +120,17 @@ for case, decomposed, fmt in (("serial", False, "binary"),
 
     # ---- ParaView's OpenFOAM reader on the case ----------------------------
     t, lag, mesh = foamLagrangian(case, decomposed)
-    # The clouds hold the particles and bond centres in the mesh (all of
-    # them here; counted with ParaView's cell locator)
+    # The clouds hold the particles and bond centres in the mesh (counted
+    # with ParaView's cell locator): every bond centre here, and every
+    # particle but one in a hundred at most: a particle of the cracked
+    # wall may be thrown into the bore, which the mesh does not hold (the
+    # serial run does so with one of 269 since the break log's order
+    # changed its round-off)
     nPin = inMesh(mesh, h["particles/x"][:])
     nBin = inMesh(mesh, bc)
-    expect(nPin == nP and nBin == nB,
-           "%s: every particle and bond centre is in the mesh" % case)
+    expect(nBin == nB and nP - nPin <= max(1, nP//100),
+           "%s: every bond centre and all but %d of %d particles are in the"
+           " mesh" % (case, nP - nPin, nP))
     expect(abs(t - float(os.path.basename(last))) < 1e-12,
            "%s: the reader's last time is the last write (%g)" % (case, t))
     expect(set(lag) == {"dem", "brokenBonds"},

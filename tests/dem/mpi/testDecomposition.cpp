@@ -311,6 +311,80 @@ TEST_CASE("decomposed: a world decomposed after breaks, and the shared"
 }
 
 
+TEST_CASE("decomposed: the breaks of one step are logged in the serial"
+          " order", "[mpi]")
+{
+    // Six identical pairs across the first boundary, stacked in z, pulled
+    // apart alike: their bonds break in the same step. They are added in
+    // an order unlike their positions', and in half of them the pulled
+    // particle comes first (the lower id on the +x side), so that the
+    // pair list's (Morton) order and orientation differ from the ids'.
+    // Both logs must be (time, idA < idB, element) with the normal from A
+    // to B, event for event the same. Without orderBreaks the serial log
+    // was in the pair list's order (measured: ids 2-3, 6-7, 10-11, 0-1,
+    // 8-9, 4-5), and the normal of some pairs reversed.
+    ContactParameters cp;
+    cp.modulus = 1e8;
+    BondParameters bp;
+    bp.modulus = 1e8;
+    bp.tensileStrength = 2e6;
+    bp.cohesion = 1e12;
+    IntegrationParameters ip;
+    ip.timeStep = 1e-7;
+    const int nRanks = demTestCommunicator->size();
+    const double L = 3e-3, r = 0.5e-3;
+    const double xb = -L + 2*L/nRanks*(nRanks > 1 ? 1 : 0.5);
+    World serial(cp, bp, ip, 1);
+    const auto moved = Fixity::fixVelocity | Fixity::fixSpin;
+    const int level[6] = {3, 0, 5, 1, 4, 2};
+    for (int k = 0; k < 6; ++k)
+    {
+        const double z = -2*L + 1.6e-3*level[k];
+        if (k % 2)
+        {
+            serial.addParticle({xb + r, 0, z}, r, 2600, {0.2, 0, 0}, moved);
+            serial.addParticle({xb - r, 0, z}, r, 2600, {0, 0, 0}, moved);
+        }
+        else
+        {
+            serial.addParticle({xb - r, 0, z}, r, 2600, {0, 0, 0}, moved);
+            serial.addParticle({xb + r, 0, z}, r, 2600, {0.2, 0, 0}, moved);
+        }
+    }
+    REQUIRE(serial.bondContacts() == 6);
+    World parallel = serial;
+    Decomposition d;
+    d.lo = {-L, -L, -3*L};
+    d.hi = {L, L, 3*L};
+    d.cells = {nRanks, 1, 1};
+    parallel.decompose(demTestCommunicator, d);
+
+    for (int s = 0; s < 5000 && serial.nBonds() > 0; ++s)
+    {
+        serial.step();
+    }
+    parallel.run(serial.stepCount());
+    parallel.shareBreaks();
+    const std::vector<BreakEvent>& a = serial.breaks();
+    const std::vector<BreakEvent>& b = parallel.breaks();
+    REQUIRE(a.size() == 6);
+    REQUIRE(b.size() == 6);
+    for (std::size_t k = 0; k < 6; ++k)
+    {
+        CAPTURE(k, a[k].idA, a[k].idB, b[k].idA, b[k].idB);
+        CHECK(a[k].time == a[0].time);   // one step
+        CHECK(a[k].idA == std::int64_t(2*k));
+        CHECK(a[k].idB == std::int64_t(2*k + 1));
+        CHECK(b[k].idA == a[k].idA);
+        CHECK(b[k].idB == a[k].idB);
+        CHECK(std::abs(b[k].time - a[k].time) < 0.01*serial.timeStep());
+        // From A to B: +x where A is the fixed particle (k even), -x else
+        CHECK(a[k].normal.x == Approx(k % 2 ? -1.0 : 1.0));
+        CHECK(b[k].normal.x == Approx(a[k].normal.x));
+    }
+}
+
+
 TEST_CASE("decomposed: values summed and least over a particle's copies",
           "[mpi]")
 {
