@@ -17,8 +17,10 @@
 // -servo P: bonded, the four lateral walls servo to the confining stress
 // P [Pa] (PFC's servo, reduced over the ranks when decomposed) while the
 // top platen moves in. -write FILE: the state file at the end (collective
-// when decomposed: gathered, written by rank 0), with its size and time.
-// Both print the memory high-water mark of each process (VmHWM).
+// when decomposed: every rank writes its part with parallel HDF5, or the
+// state is gathered and rank 0 writes it), with its size, its time, and
+// the memory resident before it and at its peak. Both print the memory
+// high-water mark of each process (VmHWM).
 //
 // -parallel (built with MPI: mpirun -np P bpmDemBench -parallel ...): the
 // same sample decomposed over the P ranks (dem::World::decompose, P boxes
@@ -38,6 +40,7 @@
 #include "dem/parallel/MpiCommunicator.hpp"
 #endif
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -47,6 +50,23 @@
 
 namespace
 {
+
+//- A line of /proc/self/status in kB (VmHWM, VmRSS), 0 if not there
+double procStatus(const char* key)
+{
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    const std::size_t n = std::strlen(key);
+    while (std::getline(status, line))
+    {
+        if (line.compare(0, n, key) == 0 && line.size() > n && line[n] == ':')
+        {
+            return std::atof(line.c_str() + n + 1);
+        }
+    }
+    return 0.0;
+}
+
 void usage()
 {
     std::fprintf
@@ -257,14 +277,31 @@ int main(int argc, char** argv)
     }
 #endif
     double writeSeconds = 0.0, fileBytes = 0.0;
+    // Before and during the write, the largest over ranks [kB]: resident
+    // memory, and its peak (VmHWM, reset just before: clear_refs 5)
+    double before = 0.0, during = 0.0, hwmSoFar = 0.0;
     if (!writePath.empty())
     {
+        hwmSoFar = procStatus("VmHWM");
+        before = procStatus("VmRSS");
+        {
+            std::ofstream reset("/proc/self/clear_refs");
+            reset << "5";
+        }
         const auto w0 = std::chrono::steady_clock::now();
         dem::io::writeState(world, writePath);
         writeSeconds = std::chrono::duration<double>
         (
             std::chrono::steady_clock::now() - w0
         ).count();
+        during = procStatus("VmHWM");
+#ifdef BPMFOAM_MPI
+        if (comm)
+        {
+            comm->max(&before, 1);
+            comm->max(&during, 1);
+        }
+#endif
         if (master)
         {
             struct stat info;
@@ -275,18 +312,7 @@ int main(int argc, char** argv)
         }
     }
     // Memory high-water mark of this process [kB], the largest over ranks
-    double hwm = 0.0;
-    {
-        std::ifstream status("/proc/self/status");
-        std::string line;
-        while (std::getline(status, line))
-        {
-            if (line.rfind("VmHWM:", 0) == 0)
-            {
-                hwm = std::atof(line.c_str() + 6);
-            }
-        }
-    }
+    double hwm = std::max(hwmSoFar, procStatus("VmHWM"));
 #ifdef BPMFOAM_MPI
     if (comm)
     {
@@ -342,6 +368,8 @@ int main(int argc, char** argv)
     {
         std::printf("state file:            %s, %.1f MiB in %.2f s\n",
             writePath.c_str(), fileBytes/1048576.0, writeSeconds);
+        std::printf("memory during write:   %.0f MiB peak per process,"
+            " %.0f MiB resident before\n", during/1024.0, before/1024.0);
     }
     std::printf("particle-steps/s: %.4g\n", double(n)*double(steps)/t);
 #ifdef BPMFOAM_MPI

@@ -31,9 +31,23 @@ add_library(dem SHARED
     src/dem/neighbour/NeighbourSearch.cpp
     src/dem/io/StateFile.cpp
 )
+# HDF5: the parallel (MPI-IO) build where there is one (Debian's
+# libhdf5-openmpi-dev), so that the ranks of a decomposed World write one
+# state file together; the serial build otherwise (the file is then
+# gathered to rank 0). Both write the same layout.
+set(HDF5_PREFER_PARALLEL TRUE)
 find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(MPI COMPONENTS C CXX)
 target_include_directories(dem PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(dem PRIVATE ${HDF5_C_LIBRARIES})
+if(HDF5_IS_PARALLEL)
+    # hdf5.h then includes mpi.h
+    if(NOT MPI_C_FOUND)
+        message(FATAL_ERROR "parallel HDF5 found, but no MPI for its headers")
+    endif()
+    target_link_libraries(dem PRIVATE MPI::MPI_C)
+endif()
+message(STATUS "libdem: HDF5 ${HDF5_VERSION}, parallel: ${HDF5_IS_PARALLEL}")
 target_include_directories(dem PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>)
 target_compile_options(dem PRIVATE -Wall -Wextra -Wno-unused-parameter)
@@ -49,10 +63,12 @@ set_target_properties(bpmDemBench PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 # demmpi: dem::MpiCommunicator, the MPI transport of a decomposed World
-find_package(MPI COMPONENTS CXX)
+# (and, with parallel HDF5, its MPI-IO file access)
 if(MPI_CXX_FOUND)
     add_library(demmpi SHARED src/dem/parallel/MpiCommunicator.cpp)
     target_link_libraries(demmpi PUBLIC dem MPI::MPI_CXX)
+    target_include_directories(demmpi PRIVATE ${HDF5_C_INCLUDE_DIRS} ${HDF5_INCLUDE_DIRS})
+    target_link_libraries(demmpi PRIVATE ${HDF5_C_LIBRARIES})
     target_compile_options(demmpi PRIVATE -Wall -Wextra -Wno-unused-parameter)
     set_target_properties(demmpi PROPERTIES
         LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

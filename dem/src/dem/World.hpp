@@ -93,6 +93,24 @@ struct WorldState
     StepCounters counters;
 };
 
+//- One rank's part of the whole state, for a state file that every rank
+//  writes (io::writeState, decomposed): state holds this rank's own
+//  particles and the pairs, bonds (with faces and elements) and wall
+//  pairs it owns, their particle indices being rows of the whole file
+//  (each rank's own particles in turn, rank 0 first) and the pairs' bond
+//  indices rows of the whole bond table; walls, symmetry planes, the
+//  whole break log, the parameters and the counters (reduced over the
+//  ranks) are every rank's. first*: this rank's first row of each
+//  table; rows*: the whole table's rows.
+struct WorldStatePart
+{
+    WorldState state;
+    std::uint64_t firstParticle = 0, firstPair = 0, firstBond = 0,
+        firstWallPair = 0;
+    std::uint64_t rowsParticles = 0, rowsPairs = 0, rowsBonds = 0,
+        rowsWallPairs = 0;
+};
+
 class World
 {
 public:
@@ -257,6 +275,18 @@ public:
     //  indices); restore() it into a World, or write it (io::writeState
     //  does, on rank 0). Not decomposed: state().
     WorldState gatherState() const;
+    //- Collective when decomposed: this rank's part of the whole state
+    //  (WorldStatePart), what no rank gathers; not decomposed: all of it
+    WorldStatePart statePart() const;
+    //- A state whose lists index its particles in any order (a file that
+    //  every rank wrote, each rank's own particles in turn) as a serial
+    //  World keeps it: particles in id order, every list in those indices,
+    //  oriented and sorted, each pair linked to its bond (what
+    //  gatherState() gives). Throws std::invalid_argument on an index out
+    //  of range.
+    static WorldState inIdOrder(WorldState&& state);
+    //- The communicator of a decomposed world (null when not decomposed)
+    const Communicator* communicator() const { return comm_.get(); }
     //- This process's rank (0 when not decomposed)
     int rank() const;
     //- Collective when decomposed: is flag true on any rank?

@@ -971,7 +971,6 @@ WorldState World::gatherState() const
     s.bond = bond_;
     s.integration = integration_;
     s.rng = random_.state();
-    std::vector<Vec3> x0;
     IdRows rows;
     rows.ne = ne;
     for (const std::vector<char>& b : every)
@@ -981,7 +980,7 @@ WorldState World::gatherState() const
         for (std::uint64_t k = 0; k < np; ++k)
         {
             unpackParticle(rd, s.particles);
-            x0.push_back(rd.get<Vec3>());
+            s.rebuildPositions.push_back(rd.get<Vec3>());
         }
         const auto nq = rd.get<std::uint64_t>();
         for (std::uint64_t k = 0; k < nq; ++k)
@@ -1000,9 +999,85 @@ WorldState World::gatherState() const
         }
     }
 
-    // Particles in id order; every list in those indices, oriented and
-    // sorted as a serial World keeps them
+    // The rows in the gathered particles' indices (rank by rank), then as
+    // a serial World keeps them
     const std::size_t n = s.particles.size();
+    std::unordered_map<std::int64_t, std::int32_t> index;
+    index.reserve(2*n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        index.emplace(s.particles.id[i], std::int32_t(i));
+    }
+    for (std::size_t k = 0; k < rows.bonds.size(); ++k)
+    {
+        rows.bonds[k].i = index.at(rows.bondIds[k].a);
+        rows.bonds[k].j = index.at(rows.bondIds[k].b);
+    }
+    s.bonds = std::move(rows.bonds);
+    s.faces = std::move(rows.faces);
+    s.elements = std::move(rows.elements);
+    s.pairs.reserve(rows.pairs.size());
+    for (const IdRows::PairRow& c : rows.pairs)
+    {
+        s.pairs.push_back(Pair{index.at(c.a), index.at(c.b), -1, 0, c.fs});
+        if (rolling)
+        {
+            s.rolling.push_back(c.rolling);
+        }
+    }
+    for (const IdRows::WallRow& c : rows.walls)
+    {
+        s.wallPairs.push_back(WallPair{index.at(c.p), c.wall, c.fs});
+    }
+    s = inIdOrder(std::move(s));
+
+    s.walls = walls_;
+    s.rebuildWallPoints = wallPoint0_;
+    s.symmetryPlanes = symmetryPlanes_;
+    s.breaks = gatherBreaks();
+    const std::size_t nIntact = s.counters.nBonds;
+    s.counters = counters();
+    double d2 = maxDisplacement2_;
+    comm_->max(&d2, 1);
+    std::uint64_t nScaled = nScaled_;
+    comm_->sum(&nScaled, 1);
+    s.counters.maxDisplacement2 = d2;
+    s.counters.nBonds = nIntact;
+    s.counters.nDensityScaled = std::size_t(nScaled);
+    return s;
+}
+
+
+WorldState World::inIdOrder(WorldState&& s)
+{
+    const std::size_t n = s.particles.size();
+    const auto check = [n](std::int64_t k, const char* what)
+    {
+        if (k < 0 || std::uint64_t(k) >= n)
+        {
+            throw std::invalid_argument
+            (
+                std::string("dem::World::inIdOrder: ") + what + " index "
+              + std::to_string(k) + " out of range"
+            );
+        }
+    };
+    for (const models::Bond& b : s.bonds)
+    {
+        check(b.i, "bond particle");
+        check(b.j, "bond particle");
+    }
+    for (const Pair& c : s.pairs)
+    {
+        check(c.i, "pair particle");
+        check(c.j, "pair particle");
+    }
+    for (const WallPair& c : s.wallPairs)
+    {
+        check(c.p, "wall-pair particle");
+    }
+
+    // Particles in id order
     std::vector<std::int32_t> order(n);
     std::iota(order.begin(), order.end(), 0);
     std::sort
@@ -1013,57 +1088,52 @@ WorldState World::gatherState() const
             return s.particles.id[a] < s.particles.id[b];
         }
     );
-    s.particles.forEachArray([&](const char*, auto& a) { permute(a, order); });
-    permute(x0, order);
-    s.rebuildPositions = std::move(x0);
-    std::unordered_map<std::int64_t, std::int32_t> index;
-    index.reserve(2*n);
-    for (std::size_t i = 0; i < n; ++i)
+    std::vector<std::int32_t> newIndex(n);
+    for (std::size_t k = 0; k < n; ++k)
     {
-        index.emplace(s.particles.id[i], std::int32_t(i));
+        newIndex[std::size_t(order[k])] = std::int32_t(k);
+    }
+    s.particles.forEachArray([&](const char*, auto& a) { permute(a, order); });
+    if (s.rebuildPositions.size() == n)
+    {
+        permute(s.rebuildPositions, order);
     }
     std::vector<std::int32_t> identity(n);
     std::iota(identity.begin(), identity.end(), 0);
 
+    // Every list in those indices, oriented and sorted as a serial World
+    // keeps them
     BondStore store;
-    if (ne)
+    if (s.bond.model == BondParameters::Model::flatJoint)
     {
-        store.setFlatJoint(bonds_.nRadial(), bonds_.nAngular());
+        store.setFlatJoint
+        (
+            s.bond.flatJoint.radialElements, s.bond.flatJoint.angularElements
+        );
     }
     std::size_t nIntact = 0;
-    for (std::size_t k = 0; k < rows.bonds.size(); ++k)
+    for (models::Bond& b : s.bonds)
     {
-        rows.bonds[k].i = index.at(rows.bondIds[k].a);
-        rows.bonds[k].j = index.at(rows.bondIds[k].b);
-        nIntact += rows.bonds[k].alive ? 1 : 0;
+        b.i = newIndex[std::size_t(b.i)];
+        b.j = newIndex[std::size_t(b.j)];
+        nIntact += b.alive ? 1 : 0;
     }
     store.assign
     (
-        std::move(rows.bonds), nIntact, std::move(rows.faces),
-        std::move(rows.elements)
+        std::move(s.bonds), nIntact, std::move(s.faces), std::move(s.elements)
     );
     store.renumber(identity);
 
     PairList list;
+    for (Pair& c : s.pairs)
     {
-        std::vector<Pair> pairRows;
-        std::vector<Vec3> roll;
-        for (const IdRows::PairRow& c : rows.pairs)
-        {
-            Pair q{};
-            q.i = index.at(c.a);
-            q.j = index.at(c.b);
-            q.bond = -1;
-            q.fs = c.fs;
-            pairRows.push_back(q);
-            if (rolling)
-            {
-                roll.push_back(c.rolling);
-            }
-        }
-        list.assign(std::move(pairRows), std::move(roll));
-        list.renumber(identity);
+        c.i = newIndex[std::size_t(c.i)];
+        c.j = newIndex[std::size_t(c.j)];
+        c.bond = -1;
     }
+    list.assign(std::move(s.pairs), std::move(s.rolling));
+    list.renumber(identity);
+
     // Each pair's link to its bond row, as the step keeps them
     std::vector<Pair> linked = list.rows();
     {
@@ -1093,11 +1163,9 @@ WorldState World::gatherState() const
     s.bonds = store.rows();
     s.faces = store.faces();
     s.elements = store.elements();
-    s.walls = walls_;
-    s.rebuildWallPoints = wallPoint0_;
-    for (const IdRows::WallRow& c : rows.walls)
+    for (WallPair& c : s.wallPairs)
     {
-        s.wallPairs.push_back(WallPair{index.at(c.p), c.wall, c.fs});
+        c.p = newIndex[std::size_t(c.p)];
     }
     std::sort
     (
@@ -1107,6 +1175,113 @@ WorldState World::gatherState() const
             return a.p != b.p ? a.p < b.p : a.wall < b.wall;
         }
     );
+    s.counters.nBonds = store.nIntact();
+    return std::move(s);
+}
+
+
+WorldStatePart World::statePart() const
+{
+    WorldStatePart part;
+    if (!comm_)
+    {
+        part.state = state();
+        part.rowsParticles = part.state.particles.size();
+        part.rowsPairs = part.state.pairs.size();
+        part.rowsBonds = part.state.bonds.size();
+        part.rowsWallPairs = part.state.wallPairs.size();
+        return part;
+    }
+    const int nRanks = comm_->size(), me = comm_->rank();
+
+    // Each table's rows on every rank: this rank's first rows
+    const std::vector<models::Bond>& br = bonds_.rows();
+    const std::vector<Pair>& pr = pairs_.rows();
+    std::vector<char> mine;
+    {
+        ByteWriter w(mine);
+        w.put(std::uint64_t(nOwned_));
+        w.put(std::uint64_t(pr.size()));
+        w.put(std::uint64_t(br.size()));
+        w.put(std::uint64_t(wallPairs_.size()));
+    }
+    const std::vector<std::vector<char>> counts = comm_->allGather(mine);
+    for (int r = 0; r < nRanks; ++r)
+    {
+        ByteReader rd(counts[std::size_t(r)]);
+        const std::uint64_t c[4] =
+        {
+            rd.get<std::uint64_t>(), rd.get<std::uint64_t>(),
+            rd.get<std::uint64_t>(), rd.get<std::uint64_t>()
+        };
+        if (r < me)
+        {
+            part.firstParticle += c[0];
+            part.firstPair += c[1];
+            part.firstBond += c[2];
+            part.firstWallPair += c[3];
+        }
+        part.rowsParticles += c[0];
+        part.rowsPairs += c[1];
+        part.rowsBonds += c[2];
+        part.rowsWallPairs += c[3];
+    }
+    if (part.rowsParticles > std::uint64_t(std::numeric_limits<std::int32_t>::max()))
+    {
+        throw std::runtime_error
+        (
+            "dem::World::statePart: " + std::to_string(part.rowsParticles)
+          + " particles: the state file's indices are 32-bit"
+        );
+    }
+
+    // The file row of every particle here: own ones from this rank's
+    // first row, ghosts their owner's
+    std::vector<std::int32_t> row(p_.size(), -1);
+    for (std::size_t i = 0; i < nOwned_; ++i)
+    {
+        row[i] = std::int32_t(part.firstParticle + i);
+    }
+    {
+        const auto nr = static_cast<std::size_t>(nRanks);
+        std::vector<std::vector<char>> send(nr), recv(nr);
+        forwardToGhosts(*comm_, ghostSend_, ghostBegin_, send, recv, row);
+    }
+
+    WorldState& s = part.state;
+    s.contact = contact_;
+    s.bond = bond_;
+    s.integration = integration_;
+    s.rng = random_.state();
+    // Own particles: the first nOwned_ rows of every array
+    s.particles = p_;
+    s.particles.forEachArray([&](const char*, auto& a) { a.resize(nOwned_); });
+    s.rebuildPositions.assign(x0_.begin(), x0_.begin() + std::ptrdiff_t(nOwned_));
+    s.pairs.reserve(pr.size());
+    for (const Pair& c : pr)
+    {
+        Pair q = c;
+        q.i = row[std::size_t(c.i)];
+        q.j = row[std::size_t(c.j)];
+        q.bond = c.bond >= 0 ? std::int32_t(part.firstBond + std::uint64_t(c.bond)) : -1;
+        s.pairs.push_back(q);
+    }
+    s.rolling = pairs_.rolling();
+    s.bonds = br;
+    for (models::Bond& b : s.bonds)
+    {
+        b.i = row[std::size_t(b.i)];
+        b.j = row[std::size_t(b.j)];
+    }
+    s.faces = bonds_.faces();
+    s.elements = bonds_.elements();
+    s.wallPairs = wallPairs_;
+    for (WallPair& c : s.wallPairs)
+    {
+        c.p = row[std::size_t(c.p)];
+    }
+    s.walls = walls_;
+    s.rebuildWallPoints = wallPoint0_;
     s.symmetryPlanes = symmetryPlanes_;
     s.breaks = gatherBreaks();
     s.counters = counters();
@@ -1115,9 +1290,9 @@ WorldState World::gatherState() const
     std::uint64_t nScaled = nScaled_;
     comm_->sum(&nScaled, 1);
     s.counters.maxDisplacement2 = d2;
-    s.counters.nBonds = store.nIntact();
+    s.counters.nBonds = nBondsTotal();
     s.counters.nDensityScaled = std::size_t(nScaled);
-    return s;
+    return part;
 }
 
 

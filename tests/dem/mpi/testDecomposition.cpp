@@ -27,7 +27,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <map>
+#include <memory>
+#include <string>
+#include <type_traits>
 
 using namespace dem;
 
@@ -125,6 +129,108 @@ Difference compare(const Particles& a, const Particles& b, double rMin)
         d.f = std::max(d.f, norm(a.f[i] - b.f[i])/fMax);
     }
     return d;
+}
+
+//- The test communicator without parallel HDF5: a state file written
+//  through it is gathered to rank 0 (the reference for the parallel write)
+class GatheringCommunicator : public Communicator
+{
+public:
+    explicit GatheringCommunicator(std::shared_ptr<Communicator> c) : c_(std::move(c)) {}
+    int rank() const override { return c_->rank(); }
+    int size() const override { return c_->size(); }
+    void sum(double* v, std::size_t n) override { c_->sum(v, n); }
+    void min(double* v, std::size_t n) override { c_->min(v, n); }
+    void max(double* v, std::size_t n) override { c_->max(v, n); }
+    void sum(std::uint64_t* v, std::size_t n) override { c_->sum(v, n); }
+    void exchange
+    (
+        const std::vector<std::vector<char>>& send,
+        std::vector<std::vector<char>>& recv
+    ) override
+    {
+        c_->exchange(send, recv);
+    }
+    std::vector<std::vector<char>> allGather(const std::vector<char>& mine) override
+    {
+        return c_->allGather(mine);
+    }
+private:
+    std::shared_ptr<Communicator> c_;
+};
+
+//- The bytes of two arrays of plain data are the same
+template<class T>
+bool sameBytes(const std::vector<T>& a, const std::vector<T>& b)
+{
+    return a.size() == b.size()
+        && (a.empty() || std::memcmp(a.data(), b.data(), a.size()*sizeof(T)) == 0);
+}
+
+//- Two worlds' whole states, bit for bit (the break log field by field:
+//  its events have padding)
+bool sameState(const World& x, const World& y)
+{
+    const WorldState a = x.state(), b = y.state();
+    bool same = true;
+    a.particles.forEachArray
+    (
+        [&](const char* name, const auto& u)
+        {
+            b.particles.forEachArray
+            (
+                [&](const char* other, const auto& v)
+                {
+                    if constexpr (std::is_same_v<decltype(&u), decltype(&v)>)
+                    {
+                        if (std::string(name) == other && !sameBytes(u, v))
+                        {
+                            std::printf("differs: /particles/%s\n", name);
+                            same = false;
+                        }
+                    }
+                }
+            );
+        }
+    );
+    const auto check = [&](bool ok, const char* what)
+    {
+        if (!ok)
+        {
+            std::printf("differs: %s\n", what);
+            same = false;
+        }
+    };
+    check(sameBytes(a.rebuildPositions, b.rebuildPositions), "x0");
+    check(sameBytes(a.pairs, b.pairs), "pairs");
+    check(sameBytes(a.rolling, b.rolling), "rolling");
+    check(sameBytes(a.bonds, b.bonds), "bonds");
+    check(sameBytes(a.faces, b.faces), "faces");
+    check(sameBytes(a.elements, b.elements), "faceElements");
+    check(sameBytes(a.wallPairs, b.wallPairs), "wallPairs");
+    check(a.breaks.size() == b.breaks.size(), "breaks");
+    for (std::size_t k = 0; same && k < a.breaks.size(); ++k)
+    {
+        const BreakEvent& e = a.breaks[k];
+        const BreakEvent& f = b.breaks[k];
+        check
+        (
+            e.time == f.time && e.idA == f.idA && e.idB == f.idB
+         && e.element == f.element && e.last == f.last
+         && norm(e.centre - f.centre) == 0 && norm(e.normal - f.normal) == 0,
+            "a break event"
+        );
+    }
+    check(a.counters.steps == b.counters.steps && a.counters.nBonds == b.counters.nBonds
+       && a.counters.time == b.counters.time && a.counters.sorted == b.counters.sorted
+       && a.counters.maxDisplacement2 == b.counters.maxDisplacement2, "counters");
+    check(a.walls.size() == b.walls.size(), "walls");
+    for (std::size_t k = 0; same && k < a.walls.size(); ++k)
+    {
+        check(norm(a.walls[k].point - b.walls[k].point) == 0
+           && norm(a.walls[k].force - b.walls[k].force) == 0, "a wall");
+    }
+    return same;
 }
 
 std::array<int, 3> along(int axis)
@@ -577,13 +683,46 @@ TEST_CASE("decomposed: the state file written by all ranks restarts a"
         confineAndLoad(serial);
         World parallel = serial;
         parallel.decompose(demTestCommunicator, along(2));
+        // The same, decomposed alike, through a communicator without
+        // parallel HDF5
+        World gathered = serial;
+        gathered.decompose
+        (
+            std::make_shared<GatheringCommunicator>(demTestCommunicator),
+            along(2)
+        );
         serial.initialise();
         parallel.initialise();
+        gathered.initialise();
 
         serial.run(300);
         parallel.run(300);
+        gathered.run(300);
         const std::string path = "decomposedRestart.h5";
         io::writeState(parallel, path);
+
+        // Every rank wrote its own rows (parallel HDF5); read back, the
+        // file is the state gathered to rank 0 and written by it, bit for
+        // bit
+        const bool parallelHdf5 = demTestCommunicator->parallelFileAccess() >= 0;
+        if (parallelHdf5)
+        {
+            const std::string reference = "decomposedRestartGathered.h5";
+            io::writeState(gathered, reference);
+            World a(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+            World b(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+            io::readState(a, path);
+            io::readState(b, reference);
+            CHECK(sameState(a, b));
+            // Every rank has read it before it goes
+            parallel.anyRank(false);
+            if (demTestCommunicator->rank() == 0)
+            {
+                std::remove(reference.c_str());
+            }
+        }
+        std::printf("decomposed restart: state file written %s\n",
+            parallelHdf5 ? "by every rank (parallel HDF5)" : "gathered to rank 0");
 
         // The file is a serial World's: read by one process ...
         World restartedSerial(ContactParameters{}, BondParameters{}, IntegrationParameters{});

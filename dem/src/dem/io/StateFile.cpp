@@ -56,11 +56,33 @@ struct Context
 
 // ---- writing ----------------------------------------------------------------
 
+//- The rows of a table that this process writes. Serial (parallel
+//  false): all of them. A file that every rank writes together: rows
+//  [first, first + n) of total, n this rank's; or, replicated, a table
+//  that is the same on every rank, which rank 0 writes
+struct Slab
+{
+    bool parallel = false;
+    bool replicated = false;
+    bool rankZero = true;
+    hsize_t first = 0, total = 0;
+
+    static Slab rows(std::uint64_t first, std::uint64_t total)
+    {
+        return Slab{true, false, true, first, total};
+    }
+    static Slab same(bool rankZero)
+    {
+        return Slab{true, true, rankZero, 0, 0};
+    }
+};
+
 struct Writer
 {
     const Context& ctx;
     hid_t group;
     std::string path;
+    Slab slab = Slab();
 
     void array
     (
@@ -68,7 +90,13 @@ struct Writer
         const void* data
     ) const
     {
-        Handle space(H5Screate_simple(rank, dims, nullptr), H5Sclose);
+        // The whole table's extent: this process's rows, or every rank's
+        hsize_t global[2] = {dims[0], rank == 2 ? dims[1] : 1};
+        if (slab.parallel && !slab.replicated)
+        {
+            global[0] = slab.total;
+        }
+        Handle space(H5Screate_simple(rank, global, nullptr), H5Sclose);
         Handle set
         (
             H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT,
@@ -79,10 +107,42 @@ struct Writer
         {
             ctx.fail(path + "/" + name, "cannot create dataset");
         }
-        if (dims[0] > 0 && H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+        if (global[0] == 0)
         {
-            ctx.fail(path + "/" + name, "write failed");
+            return;
         }
+        if (!slab.parallel)
+        {
+            if (H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+            {
+                ctx.fail(path + "/" + name, "write failed");
+            }
+            return;
+        }
+#ifdef H5_HAVE_PARALLEL
+        // Collective: every rank writes its rows, perhaps none
+        const bool mine = dims[0] > 0 && (!slab.replicated || slab.rankZero);
+        const hsize_t start[2] = {slab.replicated ? 0 : slab.first, 0};
+        const hsize_t count[2] = {dims[0], global[1]};
+        const hsize_t memDims[2] = {std::max<hsize_t>(dims[0], 1), global[1]};
+        Handle mem(H5Screate_simple(rank, memDims, nullptr), H5Sclose);
+        Handle xfer(H5Pcreate(H5P_DATASET_XFER), H5Pclose);
+        const bool selected = mine
+          ? H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, count, nullptr) >= 0
+          : H5Sselect_none(space) >= 0 && H5Sselect_none(mem) >= 0;
+        static const double nothing[3] = {0, 0, 0};
+        if
+        (
+            !mem.valid() || !xfer.valid() || !selected
+         || H5Pset_dxpl_mpio(xfer, H5FD_MPIO_COLLECTIVE) < 0
+         || H5Dwrite(set, type, mem, space, xfer, mine ? data : nothing) < 0
+        )
+        {
+            ctx.fail(path + "/" + name, "parallel write failed");
+        }
+#else
+        ctx.fail(path + "/" + name, "HDF5 built without MPI: no parallel write");
+#endif
     }
 
     template<class T>
@@ -277,6 +337,331 @@ std::string directoryOf(const std::string& p)
     return slash == std::string::npos ? std::string(".") : p.substr(0, slash + 1);
 }
 
+//- What a state file holds, from a World (serial) or from one rank's
+//  part of a decomposed one, with the rows of each table that it writes
+struct StateView
+{
+    const ContactParameters* contact;
+    const BondParameters* bond;
+    const IntegrationParameters* integration;
+    std::array<std::uint64_t, 4> rng;
+    StepCounters counters;
+    const Particles* particles;
+    const std::vector<Vec3>* rebuildPositions;
+    const std::vector<Pair>* pairs;
+    const std::vector<Vec3>* rolling;
+    const std::vector<models::Bond>* bonds;
+    const std::vector<models::FlatJointFace>* faces;
+    const std::vector<models::ElementState>* elements;
+    const std::vector<WallPair>* wallPairs;
+    const std::vector<Wall>* walls;
+    const std::vector<Vec3>* rebuildWallPoints;
+    const std::vector<SymmetryPlane>* symmetryPlanes;
+    const std::vector<BreakEvent>* breaks;
+    //- The ranks of a decomposed world that write the file together (0:
+    //  one World writes it, its rows in its own order)
+    int ranks = 0;
+    Slab replicated, particleRows, pairRows, bondRows, faceRows,
+        elementRows, wallPairRows;
+
+    explicit StateView(const World& w)
+    :
+        contact(&w.contactParameters()), bond(&w.bondParameters()),
+        integration(&w.integration()), rng(w.random().state()),
+        counters(w.counters()), particles(&w.particles()),
+        rebuildPositions(&w.rebuildPositions()), pairs(&w.pairs()),
+        rolling(&w.rollingMoments()), bonds(&w.bonds()), faces(&w.faces()),
+        elements(&w.faceElements()), wallPairs(&w.wallPairs()),
+        walls(&w.walls()), rebuildWallPoints(&w.rebuildWallPoints()),
+        symmetryPlanes(&w.symmetryPlanes()), breaks(&w.breaks())
+    {}
+
+    //- Rank `rank`'s part of a world decomposed over nRanks: its rows of
+    //  each table after the lower ranks'
+    StateView(const WorldStatePart& part, int rank, int nRanks)
+    :
+        contact(&part.state.contact), bond(&part.state.bond),
+        integration(&part.state.integration), rng(part.state.rng),
+        counters(part.state.counters), particles(&part.state.particles),
+        rebuildPositions(&part.state.rebuildPositions),
+        pairs(&part.state.pairs), rolling(&part.state.rolling),
+        bonds(&part.state.bonds), faces(&part.state.faces),
+        elements(&part.state.elements), wallPairs(&part.state.wallPairs),
+        walls(&part.state.walls),
+        rebuildWallPoints(&part.state.rebuildWallPoints),
+        symmetryPlanes(&part.state.symmetryPlanes),
+        breaks(&part.state.breaks), ranks(nRanks)
+    {
+        const BondParameters& b = part.state.bond;
+        const bool flat = b.model == BondParameters::Model::flatJoint;
+        const std::uint64_t ne = flat
+          ? std::uint64_t(b.flatJoint.radialElements*b.flatJoint.angularElements)
+          : 0;
+        replicated = Slab::same(rank == 0);
+        particleRows = Slab::rows(part.firstParticle, part.rowsParticles);
+        pairRows = Slab::rows(part.firstPair, part.rowsPairs);
+        bondRows = Slab::rows(part.firstBond, part.rowsBonds);
+        faceRows = flat ? bondRows : Slab::rows(0, 0);
+        elementRows = Slab::rows(part.firstBond*ne, part.rowsBonds*ne);
+        wallPairRows = Slab::rows(part.firstWallPair, part.rowsWallPairs);
+    }
+};
+
+//- Every group, dataset and attribute of the layout (doc/stateFile.md);
+//  with a decomposed world's part, collective over the ranks
+void writeTables(const Context& ctx, hid_t file, const StateView& v)
+{
+    const Writer root{ctx, file, "", v.replicated};
+    root.attr("format", std::int32_t(0x44454d53));   // "DEMS"
+    root.attr("version", std::int32_t(stateFileVersion));
+    root.attr("decomposedRanks", std::int32_t(v.ranks));
+    const StepCounters& k = v.counters;
+    root.attr("time", k.time);
+    root.attr("timeStep", k.timeStep);
+    root.attr("eventPressure", k.eventPressure);
+    root.attr("nextId", k.nextId);
+    root.attr("nBonds", std::int64_t(k.nBonds));
+    root.attr("steps", std::uint64_t(k.steps));
+    root.attr("rebuilds", std::uint64_t(k.rebuilds));
+    root.attr("valid", k.valid);
+    root.attr("sorted", k.sorted);
+    root.attr("skin", k.skin);
+    root.attr("maxDisplacement2", k.maxDisplacement2);
+    root.attr("wallDisplacement", k.wallDisplacement);
+    root.put("rngState", std::vector<std::uint64_t>
+    (
+        v.rng.begin(), v.rng.end()
+    ));
+
+    {
+        Handle g = makeGroup(ctx, file, "parameters");
+        const Writer p{ctx, g, "/parameters", v.replicated};
+        const ContactParameters& c = *v.contact;
+        p.attr("contactStiffness", std::int32_t(c.stiffness));
+        p.attr("contactModulus", c.modulus);
+        p.attr("contactStiffnessRatio", c.stiffnessRatio);
+        p.attr("contactFriction", c.friction);
+        p.attr("contactRollingFriction", c.rollingFriction);
+        const BondParameters& b = *v.bond;
+        p.attr("bondModulus", b.modulus);
+        p.attr("bondStiffnessRatio", b.stiffnessRatio);
+        p.attr("bondRadiusMultiplier", b.radiusMultiplier);
+        p.attr("bondTensileStrength", b.tensileStrength);
+        p.attr("bondTensileStrengthStd", b.tensileStrengthStd);
+        p.attr("bondCohesion", b.cohesion);
+        p.attr("bondCohesionStd", b.cohesionStd);
+        p.attr("bondFrictionAngle", b.frictionAngle);
+        p.attr("bondGapTolerance", b.gapTolerance);
+        p.attr("bondStrengthDistribution", std::int32_t(b.strengthDistribution));
+        p.attr("bondMomentFactor", b.momentFactor);
+        p.attr("bondStrengthGroups", std::int32_t(b.strengthGroups));
+        p.attr("bondGroupReduction", b.groupReduction);
+        p.attr("bondModel", std::int32_t(b.model));
+        p.attr("flatJointRadialElements", std::int32_t(b.flatJoint.radialElements));
+        p.attr("flatJointAngularElements", std::int32_t(b.flatJoint.angularElements));
+        p.attr("flatJointGappedFraction", b.flatJoint.gappedFraction);
+        p.attr("flatJointInstallationGap", b.flatJoint.installationGap);
+        p.attr("flatJointResidualFriction", b.flatJoint.residualFriction);
+        const IntegrationParameters& i = *v.integration;
+        p.attr("damping", i.damping);
+        p.attr("safety", i.safety);
+        p.attr("fixedTimeStep", i.timeStep);
+        p.attr("skin", i.skin);
+        p.attr("sortInterval", std::int32_t(i.sortInterval));
+        p.attr("densityScaling", i.densityScaling);
+        p.attr("nDensityScaled", std::int64_t(k.nDensityScaled));
+        p.put("gravity", std::vector<Vec3>{i.gravity});
+    }
+    {
+        Handle g = makeGroup(ctx, file, "particles");
+        const Writer p{ctx, g, "/particles", v.particleRows};
+        v.particles->forEachArray
+        (
+            [&](const char* name, const auto& a) { p.put(name, a); }
+        );
+        p.put("x0", *v.rebuildPositions);
+    }
+    {
+        Handle g = makeGroup(ctx, file, "pairs");
+        const Writer p{ctx, g, "/pairs", v.pairRows};
+        const auto& s = *v.pairs;
+        p.field("i", s, [](const Pair& e) { return e.i; });
+        p.field("j", s, [](const Pair& e) { return e.j; });
+        p.field("bond", s, [](const Pair& e) { return e.bond; });
+        p.field("fs", s, [](const Pair& e) { return e.fs; });
+        p.put
+        (
+            "mr",
+            v.rolling->size() == s.size()
+          ? *v.rolling
+          : std::vector<Vec3>(s.size(), Vec3{0, 0, 0})
+        );
+    }
+    {
+        Handle g = makeGroup(ctx, file, "bonds");
+        const Writer p{ctx, g, "/bonds", v.bondRows};
+        using B = models::Bond;
+        const auto& s = *v.bonds;
+        p.field("i", s, [](const B& e) { return e.i; });
+        p.field("j", s, [](const B& e) { return e.j; });
+        p.field("alive", s, [](const B& e) { return e.alive; });
+        p.field("fs", s, [](const B& e) { return e.fs; });
+        p.field("ms", s, [](const B& e) { return e.ms; });
+        p.field("fn", s, [](const B& e) { return e.fn; });
+        p.field("mn", s, [](const B& e) { return e.mn; });
+        p.field("knA", s, [](const B& e) { return e.knA; });
+        p.field("ksA", s, [](const B& e) { return e.ksA; });
+        p.field("knI", s, [](const B& e) { return e.knI; });
+        p.field("ksJ", s, [](const B& e) { return e.ksJ; });
+        p.field("invArea", s, [](const B& e) { return e.invArea; });
+        p.field("rbOverI", s, [](const B& e) { return e.rbOverI; });
+        p.field("rbOverJ", s, [](const B& e) { return e.rbOverJ; });
+        p.field("sigmaC", s, [](const B& e) { return e.sigmaC; });
+        p.field("cohesion", s, [](const B& e) { return e.cohesion; });
+        p.field("tanPhi", s, [](const B& e) { return e.tanPhi; });
+    }
+    {
+        Handle g = makeGroup(ctx, file, "faces");
+        const Writer p{ctx, g, "/faces", v.faceRows};
+        using F = models::FlatJointFace;
+        const auto& s = *v.faces;
+        p.field("t1", s, [](const F& e) { return e.t1; });
+        p.field("radius", s, [](const F& e) { return e.radius; });
+        p.field("kn", s, [](const F& e) { return e.kn; });
+        p.field("ks", s, [](const F& e) { return e.ks; });
+        p.field("sigmaC", s, [](const F& e) { return e.sigmaC; });
+        p.field("cohesion", s, [](const F& e) { return e.cohesion; });
+        p.field("tanPhi", s, [](const F& e) { return e.tanPhi; });
+        p.field("friction", s, [](const F& e) { return e.friction; });
+        p.field("unbonded", s, [](const F& e) { return e.unbonded; });
+    }
+    {
+        Handle g = makeGroup(ctx, file, "faceElements");
+        const Writer p{ctx, g, "/faceElements", v.elementRows};
+        using E = models::ElementState;
+        const auto& s = *v.elements;
+        p.field("fs", s, [](const E& e) { return e.fs; });
+        p.field("gap", s, [](const E& e) { return e.gap; });
+        p.field("fn", s, [](const E& e) { return e.fn; });
+        p.field("bonded", s, [](const E& e) { return e.bonded; });
+    }
+    {
+        Handle g = makeGroup(ctx, file, "wallPairs");
+        const Writer p{ctx, g, "/wallPairs", v.wallPairRows};
+        const auto& s = *v.wallPairs;
+        p.field("particle", s, [](const WallPair& e) { return e.p; });
+        p.field("wall", s, [](const WallPair& e) { return e.wall; });
+        p.field("fs", s, [](const WallPair& e) { return e.fs; });
+    }
+    {
+        Handle g = makeGroup(ctx, file, "walls");
+        const Writer p{ctx, g, "/walls", v.replicated};
+        const auto& s = *v.walls;
+        p.field("point", s, [](const Wall& e) { return e.point; });
+        p.field("normal", s, [](const Wall& e) { return e.normal; });
+        p.field("motion", s, [](const Wall& e) { return std::int32_t(e.motion); });
+        p.field("velocity", s, [](const Wall& e) { return e.velocity; });
+        p.field("friction", s, [](const Wall& e) { return e.friction; });
+        p.field("targetStress", s, [](const Wall& e) { return e.targetStress; });
+        p.field("gain", s, [](const Wall& e) { return e.gain; });
+        p.field("maxSpeed", s, [](const Wall& e) { return e.maxSpeed; });
+        p.field("area", s, [](const Wall& e) { return e.area; });
+        p.field("spanA0", s, [](const Wall& e) { return std::int32_t(e.spanA[0]); });
+        p.field("spanA1", s, [](const Wall& e) { return std::int32_t(e.spanA[1]); });
+        p.field("spanB0", s, [](const Wall& e) { return std::int32_t(e.spanB[0]); });
+        p.field("spanB1", s, [](const Wall& e) { return std::int32_t(e.spanB[1]); });
+        p.field("force", s, [](const Wall& e) { return e.force; });
+        p.field("normalForce", s, [](const Wall& e) { return e.normalForce; });
+        p.field("stiffness", s, [](const Wall& e) { return e.stiffness; });
+        p.field("stress", s, [](const Wall& e) { return e.stress; });
+        p.put("point0", *v.rebuildWallPoints);
+    }
+    {
+        Handle g = makeGroup(ctx, file, "symmetryPlanes");
+        const Writer p{ctx, g, "/symmetryPlanes", v.replicated};
+        const auto& s = *v.symmetryPlanes;
+        p.field("point", s, [](const SymmetryPlane& e) { return e.point; });
+        p.field("normal", s, [](const SymmetryPlane& e) { return e.normal; });
+    }
+    {
+        Handle g = makeGroup(ctx, file, "breaks");
+        const Writer p{ctx, g, "/breaks", v.replicated};
+        const auto& s = *v.breaks;
+        p.field("time", s, [](const BreakEvent& e) { return e.time; });
+        p.field("centre", s, [](const BreakEvent& e) { return e.centre; });
+        p.field("normal", s, [](const BreakEvent& e) { return e.normal; });
+        p.field("mode", s, [](const BreakEvent& e) { return std::uint8_t(e.mode); });
+        p.field("idA", s, [](const BreakEvent& e) { return e.idA; });
+        p.field("idB", s, [](const BreakEvent& e) { return e.idB; });
+        p.field("pressure", s, [](const BreakEvent& e) { return e.pressure; });
+        p.field("element", s, [](const BreakEvent& e) { return e.element; });
+        p.field("last", s, [](const BreakEvent& e) { return e.last; });
+    }
+}
+
+//- A decomposed world's file, written by every rank together with
+//  parallel HDF5 (fileAccess: an MPI-IO property list, closed here): each
+//  its own rows, nothing gathered. Collective; atomic as a serial write
+//  (rank 0's temporary file, renamed by rank 0 once every rank is done)
+void writeParallel(const World& w, const std::string& path, hid_t fileAccess)
+{
+    Handle access(fileAccess, H5Pclose);
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const Context ctx{path};
+    const int rank = w.rank();
+    const int nRanks = w.communicator()->size();
+    double pid = rank == 0 ? double(::getpid()) : 0.0;
+    w.sumOverRanks(&pid, 1);
+    const std::string tmp = path + ".tmp." + std::to_string(long(pid));
+    std::string error;
+    {
+        const WorldStatePart part = w.statePart();
+        try
+        {
+            Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, access), H5Fclose);
+            if (!file.valid())
+            {
+                ctx.fail(tmp, "cannot create file (parallel HDF5)");
+            }
+            writeTables(ctx, file, StateView(part, rank, nRanks));
+            if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0)
+            {
+                ctx.fail(tmp, "flush failed");
+            }
+        }
+        catch (const std::exception& e)
+        {
+            error = e.what();
+        }
+    }
+    if (!w.anyRank(!error.empty()) && rank == 0)
+    {
+        fsyncPath(tmp);
+        if (std::rename(tmp.c_str(), path.c_str()) != 0)
+        {
+            error = "DEM state file " + path
+              + ": cannot rename the temporary file into place";
+        }
+        else
+        {
+            fsyncPath(directoryOf(path));
+        }
+    }
+    if (w.anyRank(!error.empty()))
+    {
+        if (rank == 0)
+        {
+            std::remove(tmp.c_str());
+        }
+        throw StateFileError
+        (
+            error.empty()
+          ? "dem::io::writeState: another rank could not write " + path
+          : error
+        );
+    }
+}
+
 } // namespace
 
 
@@ -284,7 +669,15 @@ void writeState(const World& w, const std::string& path)
 {
     if (w.decomposed())
     {
-        // Collective: the whole state gathered, written by rank 0 as a
+        // With parallel HDF5, every rank writes its own part
+        const hid_t fileAccess = w.communicator()
+          ? hid_t(w.communicator()->parallelFileAccess()) : hid_t(-1);
+        if (fileAccess >= 0)
+        {
+            writeParallel(w, path, fileAccess);
+            return;
+        }
+        // Without: the whole state gathered, written by rank 0 as a
         // serial World's; every rank returns when it is written, and
         // throws if rank 0 could not write it
         WorldState s = w.gatherState();
@@ -324,191 +717,7 @@ void writeState(const World& w, const std::string& path)
         }
         try
         {
-            const Writer root{ctx, file, ""};
-            root.attr("format", std::int32_t(0x44454d53));   // "DEMS"
-            root.attr("version", std::int32_t(stateFileVersion));
-            const StepCounters k = w.counters();
-            root.attr("time", k.time);
-            root.attr("timeStep", k.timeStep);
-            root.attr("eventPressure", k.eventPressure);
-            root.attr("nextId", k.nextId);
-            root.attr("nBonds", std::int64_t(k.nBonds));
-            root.attr("steps", std::uint64_t(k.steps));
-            root.attr("rebuilds", std::uint64_t(k.rebuilds));
-            root.attr("valid", k.valid);
-            root.attr("sorted", k.sorted);
-            root.attr("skin", k.skin);
-            root.attr("maxDisplacement2", k.maxDisplacement2);
-            root.attr("wallDisplacement", k.wallDisplacement);
-            root.put("rngState", std::vector<std::uint64_t>
-            (
-                w.random().state().begin(), w.random().state().end()
-            ));
-
-            {
-                Handle g = makeGroup(ctx, file, "parameters");
-                const Writer p{ctx, g, "/parameters"};
-                const ContactParameters& c = w.contactParameters();
-                p.attr("contactStiffness", std::int32_t(c.stiffness));
-                p.attr("contactModulus", c.modulus);
-                p.attr("contactStiffnessRatio", c.stiffnessRatio);
-                p.attr("contactFriction", c.friction);
-                p.attr("contactRollingFriction", c.rollingFriction);
-                const BondParameters& b = w.bondParameters();
-                p.attr("bondModulus", b.modulus);
-                p.attr("bondStiffnessRatio", b.stiffnessRatio);
-                p.attr("bondRadiusMultiplier", b.radiusMultiplier);
-                p.attr("bondTensileStrength", b.tensileStrength);
-                p.attr("bondTensileStrengthStd", b.tensileStrengthStd);
-                p.attr("bondCohesion", b.cohesion);
-                p.attr("bondCohesionStd", b.cohesionStd);
-                p.attr("bondFrictionAngle", b.frictionAngle);
-                p.attr("bondGapTolerance", b.gapTolerance);
-                p.attr("bondStrengthDistribution", std::int32_t(b.strengthDistribution));
-                p.attr("bondMomentFactor", b.momentFactor);
-                p.attr("bondStrengthGroups", std::int32_t(b.strengthGroups));
-                p.attr("bondGroupReduction", b.groupReduction);
-                p.attr("bondModel", std::int32_t(b.model));
-                p.attr("flatJointRadialElements", std::int32_t(b.flatJoint.radialElements));
-                p.attr("flatJointAngularElements", std::int32_t(b.flatJoint.angularElements));
-                p.attr("flatJointGappedFraction", b.flatJoint.gappedFraction);
-                p.attr("flatJointInstallationGap", b.flatJoint.installationGap);
-                p.attr("flatJointResidualFriction", b.flatJoint.residualFriction);
-                const IntegrationParameters& i = w.integration();
-                p.attr("damping", i.damping);
-                p.attr("safety", i.safety);
-                p.attr("fixedTimeStep", i.timeStep);
-                p.attr("skin", i.skin);
-                p.attr("sortInterval", std::int32_t(i.sortInterval));
-                p.attr("densityScaling", i.densityScaling);
-                p.attr("nDensityScaled", std::int64_t(k.nDensityScaled));
-                p.put("gravity", std::vector<Vec3>{i.gravity});
-            }
-            {
-                Handle g = makeGroup(ctx, file, "particles");
-                const Writer p{ctx, g, "/particles"};
-                w.particles().forEachArray
-                (
-                    [&](const char* name, const auto& a) { p.put(name, a); }
-                );
-                p.put("x0", w.rebuildPositions());
-            }
-            {
-                Handle g = makeGroup(ctx, file, "pairs");
-                const Writer p{ctx, g, "/pairs"};
-                const auto& s = w.pairs();
-                p.field("i", s, [](const Pair& e) { return e.i; });
-                p.field("j", s, [](const Pair& e) { return e.j; });
-                p.field("bond", s, [](const Pair& e) { return e.bond; });
-                p.field("fs", s, [](const Pair& e) { return e.fs; });
-                p.put
-                (
-                    "mr",
-                    w.rollingMoments().size() == s.size()
-                  ? w.rollingMoments()
-                  : std::vector<Vec3>(s.size(), Vec3{0, 0, 0})
-                );
-            }
-            {
-                Handle g = makeGroup(ctx, file, "bonds");
-                const Writer p{ctx, g, "/bonds"};
-                using B = models::Bond;
-                const auto& s = w.bonds();
-                p.field("i", s, [](const B& e) { return e.i; });
-                p.field("j", s, [](const B& e) { return e.j; });
-                p.field("alive", s, [](const B& e) { return e.alive; });
-                p.field("fs", s, [](const B& e) { return e.fs; });
-                p.field("ms", s, [](const B& e) { return e.ms; });
-                p.field("fn", s, [](const B& e) { return e.fn; });
-                p.field("mn", s, [](const B& e) { return e.mn; });
-                p.field("knA", s, [](const B& e) { return e.knA; });
-                p.field("ksA", s, [](const B& e) { return e.ksA; });
-                p.field("knI", s, [](const B& e) { return e.knI; });
-                p.field("ksJ", s, [](const B& e) { return e.ksJ; });
-                p.field("invArea", s, [](const B& e) { return e.invArea; });
-                p.field("rbOverI", s, [](const B& e) { return e.rbOverI; });
-                p.field("rbOverJ", s, [](const B& e) { return e.rbOverJ; });
-                p.field("sigmaC", s, [](const B& e) { return e.sigmaC; });
-                p.field("cohesion", s, [](const B& e) { return e.cohesion; });
-                p.field("tanPhi", s, [](const B& e) { return e.tanPhi; });
-            }
-            {
-                Handle g = makeGroup(ctx, file, "faces");
-                const Writer p{ctx, g, "/faces"};
-                using F = models::FlatJointFace;
-                const auto& s = w.faces();
-                p.field("t1", s, [](const F& e) { return e.t1; });
-                p.field("radius", s, [](const F& e) { return e.radius; });
-                p.field("kn", s, [](const F& e) { return e.kn; });
-                p.field("ks", s, [](const F& e) { return e.ks; });
-                p.field("sigmaC", s, [](const F& e) { return e.sigmaC; });
-                p.field("cohesion", s, [](const F& e) { return e.cohesion; });
-                p.field("tanPhi", s, [](const F& e) { return e.tanPhi; });
-                p.field("friction", s, [](const F& e) { return e.friction; });
-                p.field("unbonded", s, [](const F& e) { return e.unbonded; });
-            }
-            {
-                Handle g = makeGroup(ctx, file, "faceElements");
-                const Writer p{ctx, g, "/faceElements"};
-                using E = models::ElementState;
-                const auto& s = w.faceElements();
-                p.field("fs", s, [](const E& e) { return e.fs; });
-                p.field("gap", s, [](const E& e) { return e.gap; });
-                p.field("fn", s, [](const E& e) { return e.fn; });
-                p.field("bonded", s, [](const E& e) { return e.bonded; });
-            }
-            {
-                Handle g = makeGroup(ctx, file, "wallPairs");
-                const Writer p{ctx, g, "/wallPairs"};
-                const auto& s = w.wallPairs();
-                p.field("particle", s, [](const WallPair& e) { return e.p; });
-                p.field("wall", s, [](const WallPair& e) { return e.wall; });
-                p.field("fs", s, [](const WallPair& e) { return e.fs; });
-            }
-            {
-                Handle g = makeGroup(ctx, file, "walls");
-                const Writer p{ctx, g, "/walls"};
-                const auto& s = w.walls();
-                p.field("point", s, [](const Wall& e) { return e.point; });
-                p.field("normal", s, [](const Wall& e) { return e.normal; });
-                p.field("motion", s, [](const Wall& e) { return std::int32_t(e.motion); });
-                p.field("velocity", s, [](const Wall& e) { return e.velocity; });
-                p.field("friction", s, [](const Wall& e) { return e.friction; });
-                p.field("targetStress", s, [](const Wall& e) { return e.targetStress; });
-                p.field("gain", s, [](const Wall& e) { return e.gain; });
-                p.field("maxSpeed", s, [](const Wall& e) { return e.maxSpeed; });
-                p.field("area", s, [](const Wall& e) { return e.area; });
-                p.field("spanA0", s, [](const Wall& e) { return std::int32_t(e.spanA[0]); });
-                p.field("spanA1", s, [](const Wall& e) { return std::int32_t(e.spanA[1]); });
-                p.field("spanB0", s, [](const Wall& e) { return std::int32_t(e.spanB[0]); });
-                p.field("spanB1", s, [](const Wall& e) { return std::int32_t(e.spanB[1]); });
-                p.field("force", s, [](const Wall& e) { return e.force; });
-                p.field("normalForce", s, [](const Wall& e) { return e.normalForce; });
-                p.field("stiffness", s, [](const Wall& e) { return e.stiffness; });
-                p.field("stress", s, [](const Wall& e) { return e.stress; });
-                p.put("point0", w.rebuildWallPoints());
-            }
-            {
-                Handle g = makeGroup(ctx, file, "symmetryPlanes");
-                const Writer p{ctx, g, "/symmetryPlanes"};
-                const auto& s = w.symmetryPlanes();
-                p.field("point", s, [](const SymmetryPlane& e) { return e.point; });
-                p.field("normal", s, [](const SymmetryPlane& e) { return e.normal; });
-            }
-            {
-                Handle g = makeGroup(ctx, file, "breaks");
-                const Writer p{ctx, g, "/breaks"};
-                const auto& s = w.breaks();
-                p.field("time", s, [](const BreakEvent& e) { return e.time; });
-                p.field("centre", s, [](const BreakEvent& e) { return e.centre; });
-                p.field("normal", s, [](const BreakEvent& e) { return e.normal; });
-                p.field("mode", s, [](const BreakEvent& e) { return std::uint8_t(e.mode); });
-                p.field("idA", s, [](const BreakEvent& e) { return e.idA; });
-                p.field("idB", s, [](const BreakEvent& e) { return e.idB; });
-                p.field("pressure", s, [](const BreakEvent& e) { return e.pressure; });
-                p.field("element", s, [](const BreakEvent& e) { return e.element; });
-                p.field("last", s, [](const BreakEvent& e) { return e.last; });
-            }
+            writeTables(ctx, file, StateView(w));
             if (H5Fflush(file, H5F_SCOPE_GLOBAL) < 0)
             {
                 ctx.fail(tmp, "flush failed");
@@ -558,6 +767,15 @@ void readState(World& w, const std::string& path)
         ctx.fail("@version", "layout version " + std::to_string(version)
           + ", this build reads " + std::to_string(oldestStateFileVersion)
           + " to " + std::to_string(stateFileVersion));
+    }
+
+    // Written by the ranks of a decomposed world together: each rank's
+    // rows in turn
+    const int ranks =
+        version >= 5 ? root.attr<std::int32_t>("decomposedRanks") : 0;
+    if (ranks < 0)
+    {
+        ctx.fail("@decomposedRanks", "must be 0 or more, found " + std::to_string(ranks));
     }
 
     // Read everything into a state first: a failure leaves w unchanged
@@ -857,6 +1075,11 @@ void readState(World& w, const std::string& path)
 
     try
     {
+        if (ranks > 0)
+        {
+            // As a serial World keeps it (and as gatherState gives it)
+            n = World::inIdOrder(std::move(n));
+        }
         w.restore(std::move(n));
     }
     catch (const std::invalid_argument& e)

@@ -36,11 +36,19 @@ public:
 //  (2: bond strength distribution, moment factor, strength groups;
 //   3: rolling resistance, contactRollingFriction and /pairs/mr;
 //   4: flat joints, /faces, /faceElements, the bond model's attributes
-//      and /breaks/element, /breaks/last). Version 3 files are read too
-//      (parallel bonds, every break a whole bond's).
-constexpr int stateFileVersion = 4;
+//      and /breaks/element, /breaks/last;
+//   5: the root attribute "decomposedRanks": 0, one World wrote the
+//      file; N > 0, the N ranks of a decomposed World wrote it together,
+//      each table holding each rank's rows in turn, which the reader puts
+//      in id order). Version 3 and 4 files are read too (3: parallel
+//      bonds, every break a whole bond's).
+constexpr int stateFileVersion = 5;
 constexpr int oldestStateFileVersion = 3;
 
+//- Write world's state to path. Decomposed (collective): with parallel
+//  HDF5 (Communicator::parallelFileAccess) every rank writes its own rows
+//  of one file, without it the state is gathered and rank 0 writes it;
+//  either file is read by a serial run or by any number of ranks.
 void writeState(const World& world, const std::string& path);
 
 //- Replace the whole state of world by the file's

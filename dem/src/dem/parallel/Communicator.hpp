@@ -71,6 +71,13 @@ public:
     (
         const std::vector<char>& mine
     ) = 0;
+
+    //- A new HDF5 file-access property list (an hid_t) for a file that
+    //  every rank of this communicator opens together (MPI-IO), which the
+    //  caller closes; or -1 when there is none (HDF5 built without MPI, or
+    //  a communicator without MPI): the state file is then gathered and
+    //  written by rank 0 alone
+    virtual std::int64_t parallelFileAccess() const { return -1; }
 };
 
 

@@ -1,5 +1,7 @@
 #include "dem/parallel/MpiCommunicator.hpp"
 
+#include <hdf5.h>
+
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -243,6 +245,24 @@ std::vector<std::vector<char>> MpiCommunicator::allGather
         );
     }
     return all;
+}
+
+std::int64_t MpiCommunicator::parallelFileAccess() const
+{
+#ifdef H5_HAVE_PARALLEL
+    const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    if (fapl < 0 || H5Pset_fapl_mpio(fapl, comm_, MPI_INFO_NULL) < 0)
+    {
+        if (fapl >= 0)
+        {
+            H5Pclose(fapl);
+        }
+        return -1;
+    }
+    return fapl;
+#else
+    return -1;
+#endif
 }
 
 } // namespace dem

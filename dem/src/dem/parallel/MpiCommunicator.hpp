@@ -44,6 +44,9 @@ public:
         const std::vector<char>& mine
     ) override;
 
+    //- With parallel HDF5: H5Pset_fapl_mpio on this communicator
+    std::int64_t parallelFileAccess() const override;
+
     MPI_Comm comm() const { return comm_; }
 
 private:
