@@ -7,6 +7,7 @@ License
 \*---------------------------------------------------------------------------*/
 
 #include "createDemWorld.H"
+#include "decomposeDem.H"
 #include "demConversions.H"
 #include "IOdictionary.H"
 #include "OSspecific.H"
@@ -248,7 +249,17 @@ dem::World Foam::bpm::createDemWorld
 )
 {
     const bool restart = runTime.startTime().value() > 0;
-    const fileName stateFile(runTime.timePath()/"uniform"/"dem.h5");
+    fileName stateFile(runTime.timePath()/"uniform"/"dem.h5");
+    // A decomposed run with parallel HDF5 wrote one file for all
+    // processors, in processor0's directory
+    if (restart && Pstream::parRun() && !isFile(stateFile))
+    {
+        const fileName shared(sharedDemState(runTime));
+        if (isFile(shared))
+        {
+            stateFile = shared;
+        }
+    }
 
     if (restart && !isFile(stateFile))
     {

@@ -11,7 +11,9 @@ Description
     The DEM of a run starting at runTime's start time (SPEC 7), in one of
     three ways:
       - restart (start time > 0): the whole DEM state from the start time's
-        uniform/dem.h5, and the loading programme's stage from
+        uniform/dem.h5 (in parallel, if a processor has none, the one
+        file that a decomposed run's processors wrote together into
+        processor0's), and the loading programme's stage from
         uniform/demControl, both written by bpmFoam's demWrite.H;
       - sample (time 0, demProperties sampleFile): a bonded sample written
         by bpmGenerateSample, with the walls' settings from the start;

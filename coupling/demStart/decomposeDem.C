@@ -212,4 +212,13 @@ dem::World Foam::bpm::gatherDem(const dem::World& world)
 }
 
 
+Foam::fileName Foam::bpm::sharedDemState(const Time& runTime)
+{
+    // runTime.path() is <case>/processor<N>
+    return
+        runTime.path().path()/"processor0"/runTime.timeName()/"uniform"
+       /"dem.h5";
+}
+
+
 // ************************************************************************* //

@@ -7,6 +7,7 @@ License
 Function
     Foam::bpm::decomposeDem
     Foam::bpm::gatherDem
+    Foam::bpm::sharedDemState
 
 Description
     The DEM of a parallel run, decomposed to match the fluid's processor
@@ -69,6 +70,11 @@ bool decomposeDem(const fvMesh& mesh, dem::World& world);
 //- Collective: the whole of a decomposed world as a serial World (a copy
 //  of world when not decomposed)
 dem::World gatherDem(const dem::World& world);
+
+//- The state file that every processor of a decomposed DEM writes its
+//  part of (parallel HDF5, dem::io::writesFromAllRanks): processor0's
+//  <time>/uniform/dem.h5, the same path on every processor
+fileName sharedDemState(const Time& runTime);
 
 } // End namespace bpm
 } // End namespace Foam

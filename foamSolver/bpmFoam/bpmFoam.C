@@ -38,7 +38,9 @@ Description
     every write: t, DEM steps, breaks, bore pressure, ETA); at each write
     time a row of postProcessing/dem/<startTime>/walls.dat (wall stresses
     and positions, bonds, breaks), the DEM state <time>/uniform/dem.h5
-    and demControl and, with the fluid, p, U, phi, n, Ksl, Us, Fp.
+    (decomposed, with parallel HDF5: one file that every processor writes
+    its part of, processor0/<time>/uniform/dem.h5) and demControl and,
+    with the fluid, p, U, phi, n, Ksl, Us, Fp.
 
     Restart (SPEC 7): a start time other than 0 (startFrom latestTime or
     startTime) reads the DEM state from <startTime>/uniform/dem.h5 instead

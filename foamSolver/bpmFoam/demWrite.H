@@ -28,10 +28,17 @@ if (runTime.writeTime())
 
     writePause("the fields");
 
-    // The decomposed DEM: gathered, the whole state in each processor's
-    // directory, as the replicated DEM writes it (any process count
-    // restarts from it)
-    if (demWorld.decomposed())
+    // The decomposed DEM: with parallel HDF5 one file, every processor
+    // writing its own part, in processor0's directory (processor0/<time>/
+    // uniform/dem.h5, which a restart on any processor count reads, and
+    // reconstructPar copies to <time>/uniform); without it gathered, the
+    // whole state in each processor's directory, as the replicated DEM
+    // writes it
+    if (demWorld.decomposed() && dem::io::writesFromAllRanks(demWorld))
+    {
+        dem::io::writeState(demWorld, bpm::sharedDemState(runTime));
+    }
+    else if (demWorld.decomposed())
     {
         dem::io::writeState(bpm::gatherDem(demWorld), uniformDir/"dem.h5");
     }

@@ -665,6 +665,22 @@ void writeParallel(const World& w, const std::string& path, hid_t fileAccess)
 } // namespace
 
 
+bool writesFromAllRanks(const World& w)
+{
+    if (!w.decomposed() || !w.communicator())
+    {
+        return false;
+    }
+    const hid_t fileAccess = hid_t(w.communicator()->parallelFileAccess());
+    if (fileAccess < 0)
+    {
+        return false;
+    }
+    H5Pclose(fileAccess);
+    return true;
+}
+
+
 void writeState(const World& w, const std::string& path)
 {
     if (w.decomposed())

@@ -51,6 +51,11 @@ constexpr int oldestStateFileVersion = 3;
 //  either file is read by a serial run or by any number of ranks.
 void writeState(const World& world, const std::string& path);
 
+//- Does writeState(world) have every rank write its own part of one file
+//  (world decomposed, and a communicator with parallel HDF5)? The same
+//  answer on every rank; not collective.
+bool writesFromAllRanks(const World& world);
+
 //- Replace the whole state of world by the file's
 void readState(World& world, const std::string& path);
 
