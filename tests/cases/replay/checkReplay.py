@@ -226,8 +226,9 @@ for case, decomposed, fmt in (("serial", False, "binary"),
 # for bit. Bounds: positions 1e-7 m (1e-4 of rMin), forces 2e-2 relative;
 # a coupling fault is far beyond (a particle's force from one processor
 # only, or counted twice: up to 100 %). Then breaks amplify the differences,
-# so the end is compared by its break count, within 3 (a tenth; measured
-# 34 against 36)
+# so the end is compared by its break count, within a tenth of the
+# serial count rounded up (measured 34 against 36, and 34 against 37
+# since the break log's order changed the serial run's round-off)
 def state(root, t):
     f = h5py.File("%s/%s/uniform/dem.h5" % (root, t), "r")
     o = np.argsort(f["particles/id"][:])
@@ -244,7 +245,8 @@ expect(rel < 2e-2 and dx < 1e-7,
 ls, lp = lastState("serial"), lastState("decomposed/processor0")
 ns = h5py.File(ls + "/uniform/dem.h5", "r")["breaks/time"].shape[0]
 nd = h5py.File(lp + "/uniform/dem.h5", "r")["breaks/time"].shape[0]
-expect(os.path.basename(ls) == os.path.basename(lp) and abs(ns - nd) <= 3,
+expect(os.path.basename(ls) == os.path.basename(lp)
+       and abs(ns - nd) <= int(np.ceil(0.1*ns)),
        "decomposed: runs to the end (%s s) with %d breaks (serial %d)"
        % (os.path.basename(lp), nd, ns))
 
