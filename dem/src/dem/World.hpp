@@ -411,6 +411,10 @@ private:
     //  world: drop the others'), with the pairs and bonds they own; renew
     //  the ghosts; remap every list to the new indices
     void redistribute(bool replicated);
+    //- Collective: what every rank holds of the whole state (walls,
+    //  symmetry planes, the whole break log) and the counters reduced over
+    //  the ranks, with nBonds intact bonds in all, into s
+    void fillReplicated(WorldState& s, std::size_t nBonds) const;
     //- Ghosts' x, v, w from their owners
     void updateGhosts();
     //- Ghosts' force and moment added to their owners'

@@ -1030,21 +1030,25 @@ WorldState World::gatherState() const
         s.wallPairs.push_back(WallPair{index.at(c.p), c.wall, c.fs});
     }
     s = inIdOrder(std::move(s));
+    fillReplicated(s, s.counters.nBonds);
+    return s;
+}
 
+
+void World::fillReplicated(WorldState& s, std::size_t nBonds) const
+{
     s.walls = walls_;
     s.rebuildWallPoints = wallPoint0_;
     s.symmetryPlanes = symmetryPlanes_;
     s.breaks = gatherBreaks();
-    const std::size_t nIntact = s.counters.nBonds;
     s.counters = counters();
     double d2 = maxDisplacement2_;
     comm_->max(&d2, 1);
     std::uint64_t nScaled = nScaled_;
     comm_->sum(&nScaled, 1);
     s.counters.maxDisplacement2 = d2;
-    s.counters.nBonds = nIntact;
+    s.counters.nBonds = nBonds;
     s.counters.nDensityScaled = std::size_t(nScaled);
-    return s;
 }
 
 
@@ -1280,18 +1284,7 @@ WorldStatePart World::statePart() const
     {
         c.p = row[std::size_t(c.p)];
     }
-    s.walls = walls_;
-    s.rebuildWallPoints = wallPoint0_;
-    s.symmetryPlanes = symmetryPlanes_;
-    s.breaks = gatherBreaks();
-    s.counters = counters();
-    double d2 = maxDisplacement2_;
-    comm_->max(&d2, 1);
-    std::uint64_t nScaled = nScaled_;
-    comm_->sum(&nScaled, 1);
-    s.counters.maxDisplacement2 = d2;
-    s.counters.nBonds = nBondsTotal();
-    s.counters.nDensityScaled = std::size_t(nScaled);
+    fillReplicated(s, nBondsTotal());
     return part;
 }
 
