@@ -22,6 +22,11 @@
 // the memory resident before it and at its peak. Both print the memory
 // high-water mark of each process (VmHWM).
 //
+// -sample FILE: instead of the packing, the bonded sample of a state file
+// (e.g. bpmGenerateSample's constant/sample.h5, with its own material),
+// loaded as the bonded case (the top wall moving in, -servo on the lateral
+// walls); -n and -ratio are then the file's.
+//
 // -parallel (built with MPI: mpirun -np P bpmDemBench -parallel ...): the
 // same sample decomposed over the P ranks (dem::World::decompose, P boxes
 // along x, or -cells NXxNYxNZ; -balance: planes at the particles'
@@ -74,7 +79,8 @@ void usage()
         stderr,
         "Usage: bpmDemBench -case bonded|flatJoint|granular -n N -ratio R"
         " -steps S [-seed K] [-skin S] [-elements NrxNa]"
-        " [-servo P] [-write FILE] [-parallel [-cells NXxNYxNZ] [-balance]]\n"
+        " [-servo P] [-write FILE] [-sample FILE]"
+        " [-parallel [-cells NXxNYxNZ] [-balance]]\n"
     );
     std::exit(1);
 }
@@ -113,7 +119,7 @@ int main(int argc, char** argv)
     double skinFactor = 0.0;   // skin in units of rMin; 0: library default
     int nRadial = 2, nAngular = 4;
     double servo = 0.0;
-    std::string writePath;
+    std::string writePath, samplePath;
     for (int a = 1; a < argc; ++a)
     {
         const std::string k = argv[a];
@@ -129,6 +135,7 @@ int main(int argc, char** argv)
         else if (k == "-skin") { skinFactor = std::atof(val); }
         else if (k == "-servo") { servo = std::atof(val); }
         else if (k == "-write") { writePath = val; }
+        else if (k == "-sample") { samplePath = val; }
         else if (k == "-cells")
         {
             if (std::sscanf(val, "%dx%dx%d", &cells[0], &cells[1], &cells[2]) != 3)
@@ -164,7 +171,12 @@ int main(int argc, char** argv)
     pp.relaxSteps = 300;
 
     const auto tg0 = std::chrono::steady_clock::now();
-    const dem::Packing pk = dem::packBox(pp);
+    dem::Packing pk;
+    pk.porosity = 0.0;
+    if (samplePath.empty())
+    {
+        pk = dem::packBox(pp);
+    }
     const double tGen = std::chrono::duration<double>
     (
         std::chrono::steady_clock::now() - tg0
@@ -193,14 +205,39 @@ int main(int argc, char** argv)
     ip.skin = skinFactor*pp.rMin;
 
     dem::World world(cp, bp, ip, seed);
-    dem::addPacking(world, pk, 2600.0, 0.0);
-    if (bonded)
+    double L = 0.0;
+    if (samplePath.empty())
     {
-        world.bondContacts();
+        dem::addPacking(world, pk, 2600.0, 0.0);
+        if (bonded)
+        {
+            world.bondContacts();
+        }
+        L = pk.hi.z - pk.lo.z;
+    }
+    else
+    {
+        if (!bonded)
+        {
+            usage();
+        }
+        const auto tr0 = std::chrono::steady_clock::now();
+        dem::io::readState(world, samplePath);
+        n = world.particles().size();
+        L = world.wall(dem::BoxWall::zMax).point.z
+          - world.wall(dem::BoxWall::zMin).point.z;
+        const double tRead = std::chrono::duration<double>
+        (
+            std::chrono::steady_clock::now() - tr0
+        ).count();
+        if (master)
+        {
+            std::printf("sample:                %s (%zu particles, read in"
+                " %.2f s)\n", samplePath.c_str(), n, tRead);
+        }
     }
     world.initialise();
     const double dt = world.timeStep();
-    const double L = pk.hi.z - pk.lo.z;
     if (bonded)
     {
         dem::Wall& top = world.wall(dem::BoxWall::zMax);
@@ -341,7 +378,10 @@ int main(int argc, char** argv)
     }
     std::printf("particles:             %zu\n", n);
     std::printf("radius ratio:          %g\n", ratio);
-    std::printf("porosity:              %.3f\n", pk.porosity);
+    if (samplePath.empty())
+    {
+        std::printf("porosity:              %.3f\n", pk.porosity);
+    }
     std::printf("bonds:                 %.0f (%.2f per particle)\n",
         sums[0], 2.0*sums[0]/double(n));
     std::printf("contacts:              %.0f\n", sums[1]);

@@ -78,7 +78,7 @@ Foam::bpm::demProperties::demProperties(const Time& runTime)
 
 void Foam::bpm::demProperties::report(Ostream& os) const
 {
-    os  << "DEM parameters from " << objectPath() << nl
+    os  << "DEM parameters from " << filePath() << nl
         << "    contact: " << contactStiffnessNames[contact_.stiffness];
     if (contact_.stiffness == dem::ContactParameters::Stiffness::modulus)
     {

@@ -212,6 +212,16 @@ dem::World Foam::bpm::gatherDem(const dem::World& world)
 }
 
 
+std::shared_ptr<dem::Communicator> Foam::bpm::demCommunicator()
+{
+    if (!Pstream::parRun())
+    {
+        return nullptr;
+    }
+    return std::make_shared<dem::MpiCommunicator>(MPI_COMM_WORLD);
+}
+
+
 Foam::fileName Foam::bpm::sharedDemState(const Time& runTime)
 {
     // runTime.path() is <case>/processor<N>

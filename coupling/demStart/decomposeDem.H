@@ -8,6 +8,7 @@ Function
     Foam::bpm::decomposeDem
     Foam::bpm::gatherDem
     Foam::bpm::sharedDemState
+    Foam::bpm::demCommunicator
 
 Description
     The DEM of a parallel run, decomposed to match the fluid's processor
@@ -53,6 +54,8 @@ SourceFiles
 
 #include "dem/World.hpp"
 
+#include <memory>
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 namespace Foam
@@ -70,6 +73,11 @@ bool decomposeDem(const fvMesh& mesh, dem::World& world);
 //- Collective: the whole of a decomposed world as a serial World (a copy
 //  of world when not decomposed)
 dem::World gatherDem(const dem::World& world);
+
+//- The communicator of a parallel run's processors for libdem (all of
+//  MPI_COMM_WORLD), null when not parallel: dem::generateSample over the
+//  processors (bpmGenerateSample -parallel)
+std::shared_ptr<dem::Communicator> demCommunicator();
 
 //- The state file that every processor of a decomposed DEM writes its
 //  part of (parallel HDF5, dem::io::writesFromAllRanks): processor0's

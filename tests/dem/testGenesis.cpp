@@ -3,6 +3,7 @@
 #include "dem/procedures/Genesis.hpp"
 #include "dem/procedures/Packing.hpp"
 #include "dem/World.hpp"
+#include "genesisSample.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -12,38 +13,11 @@
 #include <string>
 
 using namespace dem;
+using dem::test::smallSample;
+using dem::test::withHole;
 
 namespace
 {
-
-//- A small box with the case-test material (tests/cases/generateSample):
-//  radii uniform in [0.5, 1] mm, installation at 0.1 MPa
-GenesisParameters smallSample(std::uint64_t seed, double side)
-{
-    GenesisParameters gp;
-    gp.packing.lo = {0, 0, 0};
-    gp.packing.hi = {side, side, side};
-    gp.packing.rMin = 0.5e-3;
-    gp.packing.rMax = 1.0e-3;
-    gp.packing.porosity = 0.4;
-    gp.packing.density = 2600;
-    gp.packing.modulus = 1e8;
-    gp.packing.relaxSteps = 200;
-    gp.packing.seed = seed;
-    gp.seed = seed;
-    gp.contact.modulus = 1e9;
-    gp.contact.stiffnessRatio = 2.5;
-    gp.contact.friction = 0.5;
-    gp.bond.modulus = 1e9;
-    gp.bond.stiffnessRatio = 2.5;
-    gp.bond.tensileStrength = 5e6;
-    gp.bond.tensileStrengthStd = 1e6;
-    gp.bond.cohesion = 5e6;
-    gp.bond.cohesionStd = 1e6;
-    gp.bond.gapTolerance = 1e-5;
-    gp.install.stress = 1e5;
-    return gp;
-}
 
 //- The physics tests share one sample (~750 particles with a borehole)
 struct SharedSample
@@ -73,16 +47,6 @@ struct SharedSample
             report.maxGrowth, (unsigned long long)report.installSteps,
             report.totalSeconds
         );
-    }
-
-    static GenesisParameters withHole(GenesisParameters gp)
-    {
-        gp.borehole.enabled = true;
-        gp.borehole.axis = Axis::z;
-        gp.borehole.centre[0] = 0.0065;
-        gp.borehole.centre[1] = 0.0060;
-        gp.borehole.radius = 1.5e-3;
-        return gp;
     }
 };
 
@@ -374,7 +338,7 @@ TEST_CASE("genesis: a refinement zone about the borehole",
 {
     // The shared sample's box and hole, with radii halved within 2 mm of the
     // wall (the zone: 3.5 mm from the axis)
-    GenesisParameters gp = SharedSample::withHole(smallSample(11, 0.013));
+    GenesisParameters gp = withHole(smallSample(11, 0.013));
     PackingRefinement& ref = gp.packing.refinement;
     ref.enabled = true;
     ref.axis = 2;

@@ -294,6 +294,8 @@ public:
     //- Collective when decomposed: values summed over the ranks, in place
     //  (nothing when not decomposed)
     void sumOverRanks(double* values, std::size_t n) const;
+    //- The same with the largest value
+    void maxOverRanks(double* values, std::size_t n) const;
     //- Collective: intact bonds on all ranks
     std::size_t nBondsTotal() const;
 

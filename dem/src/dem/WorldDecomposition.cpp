@@ -1299,6 +1299,16 @@ void World::sumOverRanks(double* values, std::size_t n) const
 }
 
 
+void World::maxOverRanks(double* values, std::size_t n) const
+{
+    if (comm_)
+    {
+        const Stopwatch clock(stats_.communicationSeconds);
+        comm_->max(values, n);
+    }
+}
+
+
 int World::rank() const
 {
     return comm_ ? comm_->rank() : 0;

@@ -33,12 +33,24 @@ Description
     before anything is computed; nothing is written unless the whole
     genesis succeeded.
 
+    In parallel (mpirun -np N bpmGenerateSample -parallel, in the case as
+    it is: no decomposePar, no mesh) the packing, the installation and the
+    floater rounds step decomposed over the N processes (libdem's
+    decomposed World, boxes chosen by dem::genesisDecomposition), the
+    installed sample is gathered, and the first process cuts the bore,
+    bonds it and writes constant/sample.h5 as a serial run does. The same
+    N gives the same sample; another N another sample of the same
+    statistics (doc/utilities/bpmGenerateSample.md).
+
 Usage
     \b bpmGenerateSample [OPTION]
 
     Options:
       - \par -case \<dir\>
         The case directory
+
+      - \par -parallel
+        Over the processes of mpirun (the case need not be decomposed)
 
     constant/demProperties: \c seed, \c sample (packing and genesis entries,
     see genesisDictionaryReaders.H), \c contact, \c bond, \c integration
@@ -53,6 +65,7 @@ Usage
 #include "OSspecific.H"
 
 #include "demProperties.H"
+#include "decomposeDem.H"
 #include "demConversions.H"
 #include "genesisDictionaryReaders.H"
 
@@ -117,7 +130,9 @@ int main(int argc, char *argv[])
         " install stress, eliminate floaters, cut the borehole, bond) and"
         " write it to constant/sample.h5"
     );
-    argList::noParallel();
+    // -parallel steps the DEM over the processes; the case is read and
+    // written undecomposed, as a serial run does
+    argList::noCheckProcessorDirectories();
     argList::noFunctionObjects();
 
     #include "setRootCase.H"
@@ -155,7 +170,10 @@ int main(int argc, char *argv[])
     }
     Info<< nl << endl;
 
-    const fileName statePath(runTime.constantPath()/"sample.h5");
+    const fileName statePath
+    (
+        runTime.globalPath()/runTime.constant()/"sample.h5"
+    );
     const fileName reportDir(runTime.globalPath()/"postProcessing"/"sample");
 
     // ---- genesis -----------------------------------------------------------
@@ -165,6 +183,11 @@ int main(int argc, char *argv[])
     // libdem reports what it cannot do as C++ exceptions
     try
     {
+        if (Pstream::parRun())
+        {
+            Info<< "Parallel: the packing, installation and floater rounds"
+                << " on " << Pstream::nProcs() << " processes" << nl << endl;
+        }
         const dem::World world = dem::generateSample
         (
             params,
@@ -172,7 +195,8 @@ int main(int argc, char *argv[])
             [](const std::string& line)
             {
                 Info<< "DEM: " << line.c_str() << endl;
-            }
+            },
+            bpm::demCommunicator()
         );
 
         // ---- report --------------------------------------------------------
@@ -282,11 +306,14 @@ int main(int argc, char *argv[])
 
         // ---- output: only now that everything succeeded --------------------
 
-        dem::io::writeState(world, statePath);
+        // Every process holds the same whole sample: the first writes it
+        if (Pstream::master())
+        {
+            dem::io::writeState(world, statePath);
+            mkDir(reportDir);
+            writeReport(reportDir/"report.dat", runTime.globalPath(), rows);
+        }
         Info<< "Wrote " << runTime.relativePath(statePath) << nl;
-
-        mkDir(reportDir);
-        writeReport(reportDir/"report.dat", runTime.globalPath(), rows);
         Info<< "Wrote "
             << runTime.relativePath(reportDir/"report.dat") << nl << endl;
     }

@@ -14,6 +14,7 @@
 // returned to their owners gave force differences of 46 (the largest
 // force's), the pairs' shear history not migrated 0.38 (crossing test).
 #include "decompositionTest.hpp"
+#include "../genesisSample.hpp"
 
 #include "dem/World.hpp"
 #include "dem/io/StateFile.hpp"
@@ -944,4 +945,102 @@ TEST_CASE("decomposed: balanced planes give each rank as many particles of"
     }
     CHECK(d.x < 1e-9);
     CHECK(d.f < 1e-9);
+}
+
+
+TEST_CASE("decomposed: genesis over the ranks gives the same sample on every"
+          " rank, again bit for bit, of the serial sample's statistics",
+          "[mpi][genesis]")
+{
+    // The physics tests' sample (tests/dem/testGenesis.cpp): 13 mm, radii
+    // 0.5-1 mm, a 1.5 mm bore. 3 ranks give boxes of 4.3 mm along x, the
+    // install world's ghost shell (a floater grown by half) 3.3 mm.
+    const GenesisParameters gp = test::withHole(test::smallSample(11, 0.013));
+    GenesisReport rs;
+    const World serial = generateSample(gp, rs);
+    GenesisReport r;
+    const World w = generateSample(gp, r, GenesisLog(), demTestCommunicator);
+    GenesisReport r2;
+    const World w2 = generateSample(gp, r2, GenesisLog(), demTestCommunicator);
+    const int ranks = demTestCommunicator->size();
+    std::printf
+    (
+        "decomposed genesis on %d: %zu particles (serial %zu), porosity %.4f"
+        " (%.4f), installed %.4f (%.4f), coordination %.3f (%.3f), bonds"
+        " %zu (%zu), floating %zu -> %zu (%zu -> %zu), grown %zu (%zu),"
+        " Love-Weber %.5g (%.5g) Pa, %llu install steps (%llu)\n",
+        ranks, r.nParticles, rs.nParticles, r.porosity, rs.porosity,
+        r.installedPorosity, rs.installedPorosity, r.coordination,
+        rs.coordination, r.nBonds, rs.nBonds, r.nFloatingInitial,
+        r.nFloating, rs.nFloatingInitial, rs.nFloating, r.nGrown, rs.nGrown,
+        r.particleStress, rs.particleStress,
+        (unsigned long long)r.installSteps, (unsigned long long)rs.installSteps
+    );
+
+    // A whole serial World, the same on every rank
+    CHECK_FALSE(w.decomposed());
+    std::vector<char> mine;
+    {
+        const Particles& P = w.particles();
+        const auto add = [&](const void* p, std::size_t n)
+        {
+            mine.insert(mine.end(), (const char*)p, (const char*)p + n);
+        };
+        add(P.x.data(), P.x.size()*sizeof(Vec3));
+        add(P.radius.data(), P.radius.size()*sizeof(double));
+        for (const models::Bond& b : w.bonds())
+        {
+            add(&b.sigmaC, sizeof(double));
+        }
+    }
+    const std::vector<std::vector<char>> all = demTestCommunicator->allGather(mine);
+    for (const std::vector<char>& b : all)
+    {
+        CHECK(b == all[0]);
+    }
+    // Determinism: the same number of ranks, the same sample
+    CHECK(sameState(w, w2));
+    CHECK(r.porosity == r2.porosity);
+    if (ranks == 1)
+    {
+        // One rank steps as the serial World does
+        CHECK(sameState(w, serial));
+    }
+
+    // The serial tests' physics, with their bounds (testGenesis.cpp)
+    CHECK(r.installConverged);
+    CHECK(r.packingPorosity == Approx(gp.packing.porosity).margin(0.002));
+    CHECK(r.installedPorosity == Approx(gp.packing.porosity).margin(0.03));
+    CHECK(r.coordination > 4.0);
+    CHECK(r.coordination < 6.0);
+    CHECK(r.bondsPerParticle >= r.coordination);
+    CHECK(2*r.nFloating <= r.nFloatingInitial);
+    CHECK(double(r.nFloating) <= 0.05*double(r.nPacked));
+    CHECK(r.maxGrowth <= gp.floaters.maxGrowth + 1e-12);
+    CHECK(r.nGrown > 0);
+    for (int k = 0; k < 6; ++k)
+    {
+        CHECK(r.wallStress[k]
+           == Approx(gp.install.stress).epsilon(gp.install.tolerance));
+    }
+    CHECK(r.particleStress == Approx(r.meanWallStress).epsilon(0.02));
+    CHECK(r.forceRatio < gp.install.forceRatio);
+    CHECK(r.nParticles + r.nDeleted == r.nPacked);
+    CHECK(r.nPacked == rs.nPacked);     // the same radii
+    std::size_t inHole = 0;
+    for (std::size_t i = 0; i < w.particles().size(); ++i)
+    {
+        const Particles& P = w.particles();
+        inHole += axisDistance(gp.borehole, P.x[i]) < gp.borehole.radius + P.radius[i];
+    }
+    CHECK(inHole == 0);
+
+    // Against the serial sample. Bands: the serial genesis's spread over 8
+    // packing seeds (11-18: installed porosity 0.412-0.417, with the bore
+    // 0.451-0.460, coordination 4.48-4.61) and the decomposed runs'
+    // differences from the serial run of the same seed (2 ranks, the same
+    // seeds: up to 0.0044, 0.008 and 0.26, doc/libdem.md)
+    CHECK(r.installedPorosity == Approx(rs.installedPorosity).margin(0.005));
+    CHECK(r.porosity == Approx(rs.porosity).margin(0.01));
+    CHECK(r.coordination == Approx(rs.coordination).margin(0.3));
 }

@@ -110,6 +110,37 @@ struct Decomposition
         return w;
     }
 
+    //- The grid of nRanks boxes over a box of the given span with the least
+    //  area of the planes between them (OpenFOAM's simple method chooses
+    //  its n by hand; this is the choice a caller that has none makes):
+    //  2 ranks cut the longest side, 4 ranks a square box in 2 x 2 x 1.
+    //  Ties go to the grid with more boxes along x, then along y.
+    static std::array<int, 3> grid(int nRanks, const Vec3& span)
+    {
+        std::array<int, 3> best{nRanks, 1, 1};
+        double bestArea = std::numeric_limits<double>::infinity();
+        for (int nx = nRanks; nx >= 1; --nx)
+        {
+            for (int ny = nRanks/nx; ny >= 1; --ny)
+            {
+                if (nRanks % (nx*ny) != 0)
+                {
+                    continue;
+                }
+                const int nz = nRanks/(nx*ny);
+                const double area =
+                    (nx - 1)*span.y*span.z + (ny - 1)*span.x*span.z
+                  + (nz - 1)*span.x*span.y;
+                if (area < bestArea*(1.0 - 1e-12))
+                {
+                    bestArea = area;
+                    best = {nx, ny, nz};
+                }
+            }
+        }
+        return best;
+    }
+
     //- Planes that give each slab along axis a the same number of the
     //  centres x (a balanced decomposition of a sample whose particles are
     //  not spread evenly, e.g. refined around a bore). Each axis is cut

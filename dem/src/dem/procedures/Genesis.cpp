@@ -2,12 +2,15 @@
 #include "dem/World.hpp"
 #include "dem/models/LinearContact.hpp"
 #include "dem/neighbour/NeighbourSearch.hpp"
+#include "dem/parallel/Communicator.hpp"
+#include "dem/parallel/Decomposition.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -69,7 +72,7 @@ ContactSums contactSums(const World& world)
             ++s.n;
         }
     }
-    for (std::size_t i = 0; i < P.size(); ++i)
+    for (std::size_t i = 0; i < world.nOwned(); ++i)
     {
         for (const Wall& W : world.walls())
         {
@@ -82,6 +85,16 @@ ContactSums contactSums(const World& world)
                 ++s.n;
             }
         }
+    }
+    if (world.decomposed())
+    {
+        // Each pair is on the rank of its lower-id particle, each wall
+        // contact on its particle's
+        double sums[3] = {s.fl, s.fSum, double(s.n)};
+        world.sumOverRanks(sums, 3);
+        s.fl = sums[0];
+        s.fSum = sums[1];
+        s.n = std::size_t(sums[2]);
     }
     return s;
 }
@@ -246,6 +259,17 @@ std::vector<int> contactCounts(World& world, bool walls)
             ++count[c.j];
         }
     }
+    if (world.decomposed())
+    {
+        // A ghost's contacts on this rank go to its owner, and every copy
+        // gets the particle's whole count
+        std::vector<double> c(count.begin(), count.end());
+        world.sumOverCopies(c);
+        for (std::size_t i = 0; i < c.size(); ++i)
+        {
+            count[i] = int(c[i]);
+        }
+    }
     if (walls)
     {
         for (std::size_t i = 0; i < P.size(); ++i)
@@ -263,10 +287,13 @@ std::vector<int> contactCounts(World& world, bool walls)
 std::size_t countFloating(World& world, int minContacts)
 {
     const std::vector<int> count = contactCounts(world, true);
-    return std::size_t(std::count_if
+    double n = double(std::count_if
     (
-        count.begin(), count.end(), [=](int c) { return c < minContacts; }
+        count.begin(), count.begin() + std::ptrdiff_t(world.nOwned()),
+        [=](int c) { return c < minContacts; }
     ));
+    world.sumOverRanks(&n, 1);
+    return std::size_t(n);
 }
 
 
@@ -283,17 +310,19 @@ double loveWeberMeanStress(World& world)
 double unbalancedForceRatio(World& world)
 {
     const Particles& P = world.particles();
+    // Collective when decomposed: every rank sums, then all decide alike
     const ContactSums s = contactSums(world);
-    if (s.n == 0 || !(s.fSum > 0) || P.size() == 0)
+    double fu[2] = {0.0, double(world.nOwned())};
+    for (std::size_t i = 0; i < world.nOwned(); ++i)
+    {
+        fu[0] += norm(P.f[i] + P.fluidForce[i]);
+    }
+    world.sumOverRanks(fu, 2);
+    if (s.n == 0 || !(s.fSum > 0) || !(fu[1] > 0))
     {
         return std::numeric_limits<double>::infinity();
     }
-    double fu = 0.0;
-    for (std::size_t i = 0; i < P.size(); ++i)
-    {
-        fu += norm(P.f[i] + P.fluidForce[i]);
-    }
-    return (fu/double(P.size()))/(s.fSum/double(s.n));
+    return (fu[0]/fu[1])/(s.fSum/double(s.n));
 }
 
 
@@ -303,7 +332,8 @@ World generateSample
 (
     const GenesisParameters& params,
     GenesisReport& report,
-    const GenesisLog& log
+    const GenesisLog& log,
+    const std::shared_ptr<Communicator>& comm
 )
 {
     checkGenesisParameters(params);
@@ -316,7 +346,7 @@ World generateSample
     const auto t0 = Clock::now();
 
     // ---- 1 pack --------------------------------------------------------------
-    const Packing pk = packBox(params.packing);
+    const Packing pk = packBox(params.packing, comm);
     report.nPacked = pk.x.size();
     report.packingPorosity = pk.porosity;
     report.packSeconds = secondsSince(t0);
@@ -382,6 +412,25 @@ World generateSample
             W.gain = 0.0;
         }
     }
+    if (comm)
+    {
+        // The ghost shell of the largest particle a floater round can grow
+        // (maxGrowth), with the search reach of one growth step
+        const auto rr = std::minmax_element(pk.radius.begin(), pk.radius.end());
+        const double rGrown = (1.0 + params.floaters.maxGrowth)*(*rr.second);
+        const double skin = params.integration.skin > 0
+            ? params.integration.skin : 0.5*(*rr.first);
+        const double shell = 2.0*rGrown + skin
+            + params.floaters.growthStep*rGrown
+            + std::max(0.0, params.bond.gapTolerance);
+        w.decompose
+        (
+            comm, genesisDecomposition(comm->size(), pk.lo, pk.hi, pk.x), shell
+        );
+        os << "decomposed: " << comm->size() << " ranks, ghost shell "
+           << shell << " m";
+        flush();
+    }
     w.initialise();
     os << "packed: " << wallStressLine(w) << ", "
        << countFloating(w, 3) << " with < 3 contacts";
@@ -405,13 +454,17 @@ World generateSample
     // growth step and up to the cap. Returns the number grown.
     auto growFloaters = [&](std::size_t& nFloaters) -> std::size_t
     {
+        // Decomposed: each rank grows its own floaters, from the gaps to
+        // its own particles and ghosts (the shell holds every neighbour in
+        // reach), with the whole sample's mean overlap
         const Particles& P = w.particles();
         const std::vector<int> count = contactCounts(w, true);
         const std::size_t n = P.size();
+        const std::size_t nOwn = w.nOwned();
         std::vector<std::int32_t> slot(n, -1);
         std::vector<std::int32_t> floaters;
         double rMaxNow = 0.0;
-        for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t i = 0; i < nOwn; ++i)
         {
             rMaxNow = std::max(rMaxNow, P.radius[i]);
             if (count[i] < nf)
@@ -420,7 +473,7 @@ World generateSample
                 floaters.push_back(std::int32_t(i));
             }
         }
-        nFloaters = floaters.size();
+        w.maxOverRanks(&rMaxNow, 1);
 
         // Gaps to every neighbour within reach of one growth step
         std::vector<std::uint64_t> keys;
@@ -435,7 +488,9 @@ World generateSample
             const auto i = std::int32_t(key >> 32);
             const auto j = std::int32_t(key & 0xffffffffULL);
             const double gap = norm(P.x[j] - P.x[i]) - P.radius[i] - P.radius[j];
-            if (gap < 0.0)
+            // each pair once: on the rank of its lower-id particle
+            const std::int32_t low = P.id[i] < P.id[j] ? i : j;
+            if (gap < 0.0 && std::size_t(low) < nOwn)
             {
                 overlapSum -= gap;
                 ++nOverlap;
@@ -443,7 +498,10 @@ World generateSample
             if (slot[i] >= 0) { gaps[slot[i]].push_back(gap); }
             if (slot[j] >= 0) { gaps[slot[j]].push_back(gap); }
         }
-        const double overlap = nOverlap ? overlapSum/double(nOverlap) : 0.0;
+        double sums[3] = {overlapSum, double(nOverlap), double(floaters.size())};
+        w.sumOverRanks(sums, 3);
+        const double overlap = sums[1] > 0 ? sums[0]/sums[1] : 0.0;
+        nFloaters = std::size_t(sums[2]);
 
         std::size_t nGrownNow = 0;
         for (std::size_t f = 0; f < floaters.size(); ++f)
@@ -473,7 +531,9 @@ World generateSample
             }
         }
         w.initialise();
-        return nGrownNow;
+        double nGrownAll = double(nGrownNow);
+        w.sumOverRanks(&nGrownAll, 1);
+        return std::size_t(nGrownAll);
     };
 
     // A round: grow the floaters with the walls held (a servo would answer
@@ -546,12 +606,20 @@ World generateSample
            << report.nFloating << " floating)";
         flush();
     }
-    for (std::size_t i = 0; i < w.particles().size(); ++i)
+    for (std::size_t i = 0; i < w.nOwned(); ++i)
     {
         const Particles& P = w.particles();
         const std::size_t id = std::size_t(P.id[i]);
         report.maxGrowth =
             std::max(report.maxGrowth, P.radius[i]/pk.radius[id] - 1.0);
+    }
+    w.maxOverRanks(&report.maxGrowth, 1);
+    if (comm)
+    {
+        // grown on any rank (a particle may have moved between rounds)
+        std::vector<double> g(grown.begin(), grown.end());
+        w.maxOverRanks(g.data(), g.size());
+        std::copy(g.begin(), g.end(), grown.begin());
     }
     report.nGrown = std::size_t(std::count(grown.begin(), grown.end(), char(1)));
 
@@ -567,10 +635,12 @@ World generateSample
         wallBox(w, lo, hi);
         const Vec3 span = hi - lo;
         double vp = 0.0;
-        for (const double r : w.particles().radius)
+        for (std::size_t i = 0; i < w.nOwned(); ++i)
         {
+            const double r = w.particles().radius[i];
             vp += 4.0/3.0*pi*r*r*r;
         }
+        w.sumOverRanks(&vp, 1);
         report.installedPorosity = 1.0 - vp/(span.x*span.y*span.z);
     }
     report.forceRatio = unbalancedForceRatio(w);
@@ -585,22 +655,39 @@ World generateSample
     Packing sample;
     wallBox(w, sample.lo, sample.hi);
     checkBorehole(params.borehole, sample.lo, sample.hi);
-    const std::vector<std::int32_t> index = indexById(w);
-    for (const std::int32_t i : index)
     {
-        const Particles& P = w.particles();
-        if
-        (
-            params.borehole.enabled
-         && axisDistance(params.borehole, P.x[i])
-          < params.borehole.radius + P.radius[i]
-        )
+        // Decomposed: the installed sample gathered on every rank, which then
+        // cuts and bonds the whole of it as a serial run does
+        Particles gathered;
+        if (comm)
         {
-            ++report.nDeleted;
-            continue;
+            gathered = w.gatherParticles();
         }
-        sample.x.push_back(P.x[i]);
-        sample.radius.push_back(P.radius[i]);
+        const Particles& P = comm ? gathered : w.particles();
+        std::vector<std::int32_t> index(P.size());
+        if (comm)
+        {
+            std::iota(index.begin(), index.end(), 0);   // in id order
+        }
+        else
+        {
+            index = indexById(w);
+        }
+        for (const std::int32_t i : index)
+        {
+            if
+            (
+                params.borehole.enabled
+             && axisDistance(params.borehole, P.x[i])
+              < params.borehole.radius + P.radius[i]
+            )
+            {
+                ++report.nDeleted;
+                continue;
+            }
+            sample.x.push_back(P.x[i]);
+            sample.radius.push_back(P.radius[i]);
+        }
     }
     if (sample.x.empty())
     {

@@ -43,6 +43,13 @@
 // the world); with the default frictionless installation there are none.
 //
 // Same parameters and seed: the same sample, bit for bit.
+//
+// Decomposed (a communicator given): stages 1-3 step over the ranks, each
+// rank its box's particles and a ghost shell that holds the largest grown
+// floater's neighbours; the floaters are counted over every copy's
+// contacts and grown by their owners. Stages 4-5 run on the gathered
+// installed sample, the same on every rank (bonding draws the strengths
+// in the serial order, which a decomposed bonding could not keep).
 #pragma once
 
 #include "dem/procedures/Packing.hpp"
@@ -51,6 +58,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -58,6 +66,7 @@ namespace dem
 {
 
 class World;
+class Communicator;
 
 enum class Axis : int { x = 0, y = 1, z = 2 };
 
@@ -181,18 +190,30 @@ void checkBorehole
 double axisDistance(const BoreholeParameters& hole, const Vec3& x);
 
 //- Stages 1-5. The world is returned ready to step (walls fixed, time 0).
+//  comm (collective: every rank calls it with the same parameters):
+//  stages 1-3, the packing's growth, the installation and the floater
+//  rounds, step decomposed over its ranks (genesisDecomposition's boxes);
+//  the installed sample is then gathered, and every rank cuts the hole,
+//  bonds and returns the same whole (serial) World, to write or to
+//  decompose. The same parameters and number of ranks give the same
+//  sample bit for bit; another number of ranks gives another sample of
+//  the same statistics (the stepping's round-off differs, and a packing
+//  is chaotic).
 World generateSample
 (
     const GenesisParameters& params,
     GenesisReport& report,
-    const GenesisLog& log = GenesisLog()
+    const GenesisLog& log = GenesisLog(),
+    const std::shared_ptr<Communicator>& comm = nullptr
 );
 
 // ---- measurements (also used by the tests) ----------------------------------
 
 //- Overlapping contacts of each particle (index order): particle-particle,
 //  plus particle-wall with walls. The world must be initialised (after
-//  step(), run() or initialise()).
+//  step(), run() or initialise()). These measurements are collective on
+//  a decomposed world: counts for its own particles and ghosts, sums and
+//  means of the whole world on every rank.
 std::vector<int> contactCounts(World& world, bool walls = false);
 
 //- Floating particles: fewer than minContacts contacts, walls included

@@ -1,6 +1,8 @@
 #include "dem/procedures/Packing.hpp"
 #include "dem/Random.hpp"
 #include "dem/World.hpp"
+#include "dem/parallel/Communicator.hpp"
+#include "dem/parallel/Decomposition.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -16,7 +18,50 @@ inline double sphereVolume(double r) { return 4.0/3.0*pi*r*r*r; }
 }
 
 
-Packing packBox(const PackingParameters& params)
+Decomposition genesisDecomposition
+(
+    int nRanks, const Vec3& lo, const Vec3& hi, const std::vector<Vec3>& x
+)
+{
+    Decomposition d;
+    d.lo = lo;
+    d.hi = hi;
+    d.cells = Decomposition::grid(nRanks, hi - lo);
+    for (int a = 0; a < 3; ++a)
+    {
+        if (d.cells[a] < 2)
+        {
+            continue;
+        }
+        std::vector<double> xa(x.size());
+        for (std::size_t i = 0; i < x.size(); ++i)
+        {
+            xa[i] = x[i][a];
+        }
+        d.cuts[a] = Decomposition::balancedCuts(std::move(xa), d.cells[a]);
+        // Too few centres for distinct planes: equal boxes
+        for (std::size_t k = 0; k < d.cuts[a].size(); ++k)
+        {
+            if
+            (
+                !(d.cuts[a][k] > (k ? d.cuts[a][k - 1] : lo[a]))
+             || !(d.cuts[a][k] < hi[a])
+            )
+            {
+                d.cuts[a].clear();
+                break;
+            }
+        }
+    }
+    return d;
+}
+
+
+Packing packBox
+(
+    const PackingParameters& params,
+    const std::shared_ptr<Communicator>& comm
+)
 {
     if (!(params.rMin > 0) || params.rMax < params.rMin)
     {
@@ -206,21 +251,52 @@ Packing packBox(const PackingParameters& params)
         world.addParticle(x, rs, rho);
     }
     addPacking(world, Packing{{}, {}, pk.lo, pk.hi, 0.0, 0}, 1.0, 0.0);
-
     const int nStage = 6;
-    for (int stage = 1; stage <= nStage + 2; ++stage)
+    const auto grow = [&](int stage)
     {
         const double s = std::min(1.0, s0 + (1.0 - s0)*double(stage)/nStage);
         const Particles& P = world.particles();
-        for (std::size_t i = 0; i < P.size(); ++i)
+        for (std::size_t i = 0; i < world.nOwned(); ++i)
         {
-            // radius by persistent id (indices are re-sorted)
+            // radius by persistent id (indices are re-sorted); decomposed,
+            // the ghosts take theirs at the rebuild this causes
             world.setRadius(std::int32_t(i), s*pk.radius[std::size_t(P.id[i])]);
+        }
+    };
+    grow(1);
+    if (comm)
+    {
+        // Decomposed after the first growth, so that its Morton order (by
+        // the mean radius) is the serial run's first; the shell of the
+        // full-size particles (the default skin, half the smallest radius,
+        // is smaller while they are small)
+        const auto rr = std::minmax_element(pk.radius.begin(), pk.radius.end());
+        const double shell = 2.0*(*rr.second) + 0.5*(*rr.first);
+        world.decompose
+        (
+            comm,
+            genesisDecomposition
+            (
+                comm->size(), pk.lo, pk.hi, world.particles().x
+            ),
+            shell
+        );
+    }
+    for (int stage = 1; stage <= nStage + 2; ++stage)
+    {
+        if (stage > 1)
+        {
+            grow(stage);
         }
         world.run(std::uint64_t(params.relaxSteps));
     }
 
-    const Particles& P = world.particles();
+    Particles gathered;
+    if (comm)
+    {
+        gathered = world.gatherParticles();
+    }
+    const Particles& P = comm ? gathered : world.particles();
     pk.x.assign(n, Vec3{0, 0, 0});
     for (std::size_t i = 0; i < n; ++i)
     {
