@@ -36,7 +36,7 @@ Description
     In parallel (mpirun -np N bpmGenerateSample -parallel, in the case as
     it is: no decomposePar, no mesh) the packing, the installation and the
     floater rounds step decomposed over the N processes (libdem's
-    decomposed World, boxes chosen by dem::genesisDecomposition), the
+    decomposed World, boxes of dem::Decomposition::grid), the
     installed sample is gathered, and the first process cuts the bore,
     bonds it and writes constant/sample.h5 as a serial run does. The same
     N gives the same sample; another N another sample of the same

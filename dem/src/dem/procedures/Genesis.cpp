@@ -425,7 +425,8 @@ World generateSample
             + std::max(0.0, params.bond.gapTolerance);
         w.decompose
         (
-            comm, genesisDecomposition(comm->size(), pk.lo, pk.hi, pk.x), shell
+            comm, Decomposition::grid(comm->size(), pk.hi - pk.lo), shell,
+            true
         );
         os << "decomposed: " << comm->size() << " ranks, ghost shell "
            << shell << " m";

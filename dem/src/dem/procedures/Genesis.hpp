@@ -192,7 +192,7 @@ double axisDistance(const BoreholeParameters& hole, const Vec3& x);
 //- Stages 1-5. The world is returned ready to step (walls fixed, time 0).
 //  comm (collective: every rank calls it with the same parameters):
 //  stages 1-3, the packing's growth, the installation and the floater
-//  rounds, step decomposed over its ranks (genesisDecomposition's boxes);
+//  rounds, step decomposed over its ranks (Decomposition::grid's boxes);
 //  the installed sample is then gathered, and every rank cuts the hole,
 //  bonds and returns the same whole (serial) World, to write or to
 //  decompose. The same parameters and number of ranks give the same

@@ -18,45 +18,6 @@ inline double sphereVolume(double r) { return 4.0/3.0*pi*r*r*r; }
 }
 
 
-Decomposition genesisDecomposition
-(
-    int nRanks, const Vec3& lo, const Vec3& hi, const std::vector<Vec3>& x
-)
-{
-    Decomposition d;
-    d.lo = lo;
-    d.hi = hi;
-    d.cells = Decomposition::grid(nRanks, hi - lo);
-    for (int a = 0; a < 3; ++a)
-    {
-        if (d.cells[a] < 2)
-        {
-            continue;
-        }
-        std::vector<double> xa(x.size());
-        for (std::size_t i = 0; i < x.size(); ++i)
-        {
-            xa[i] = x[i][a];
-        }
-        d.cuts[a] = Decomposition::balancedCuts(std::move(xa), d.cells[a]);
-        // Too few centres for distinct planes: equal boxes
-        for (std::size_t k = 0; k < d.cuts[a].size(); ++k)
-        {
-            if
-            (
-                !(d.cuts[a][k] > (k ? d.cuts[a][k - 1] : lo[a]))
-             || !(d.cuts[a][k] < hi[a])
-            )
-            {
-                d.cuts[a].clear();
-                break;
-            }
-        }
-    }
-    return d;
-}
-
-
 Packing packBox
 (
     const PackingParameters& params,
@@ -274,12 +235,8 @@ Packing packBox
         const double shell = 2.0*(*rr.second) + 0.5*(*rr.first);
         world.decompose
         (
-            comm,
-            genesisDecomposition
-            (
-                comm->size(), pk.lo, pk.hi, world.particles().x
-            ),
-            shell
+            comm, Decomposition::grid(comm->size(), pk.hi - pk.lo), shell,
+            true
         );
     }
     for (int stage = 1; stage <= nStage + 2; ++stage)

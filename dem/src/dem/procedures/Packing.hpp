@@ -79,7 +79,8 @@ struct Packing
 //- Radii uniformly distributed in [rMin, rMax] (in a refinement zone:
 //  [factor rMin, factor rMax]), then the box packing.
 //  comm (collective, every rank with the same parameters): the growth
-//  stages step decomposed over its ranks (genesisDecomposition's boxes),
+//  stages step decomposed over its ranks (the boxes of
+//  Decomposition::grid, planes at the centres' quantiles),
 //  and the packing is gathered on every rank. Deterministic for a given
 //  number of ranks; a number of ranks other than the serial run's packs
 //  the same radii in another round-off, so into other positions.
@@ -87,17 +88,6 @@ Packing packBox
 (
     const PackingParameters& params,
     const std::shared_ptr<Communicator>& comm = nullptr
-);
-
-//- The boxes of a decomposed genesis over [lo, hi] for nRanks: the grid
-//  with the least area between the boxes (Decomposition::grid), the
-//  planes at the quantiles of the centres x along each divided axis (a
-//  refined zone holds more particles; uniform centres give about equal
-//  boxes)
-struct Decomposition;
-Decomposition genesisDecomposition
-(
-    int nRanks, const Vec3& lo, const Vec3& hi, const std::vector<Vec3>& x
 );
 
 //- Add the packing's particles and its six box walls to a world
