@@ -607,6 +607,7 @@ World generateSample
            << report.nFloating << " floating)";
         flush();
     }
+    best.reset();   // a whole copy of the installed world: not needed now
     for (std::size_t i = 0; i < w.nOwned(); ++i)
     {
         const Particles& P = w.particles();
@@ -690,6 +691,10 @@ World generateSample
             sample.radius.push_back(P.radius[i]);
         }
     }
+    // The installation's world (its lists and history, and on every rank
+    // its part) is done with: give its memory back before the bonded
+    // sample is built beside it
+    w = World(params.contact, params.bond, params.integration, params.seed);
     if (sample.x.empty())
     {
         throw std::invalid_argument
