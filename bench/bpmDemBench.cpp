@@ -25,7 +25,9 @@
 // -sample FILE: instead of the packing, the bonded sample of a state file
 // (e.g. bpmGenerateSample's constant/sample.h5, with its own material),
 // loaded as the bonded case (the top wall moving in, -servo on the lateral
-// walls); -n and -ratio are then the file's.
+// walls); -n and -ratio are then the file's. With -parallel each rank
+// reads only its part of the file (dem::io::readStateDecomposed, over the
+// boxes decompose() would give the whole sample).
 //
 // -parallel (built with MPI: mpirun -np P bpmDemBench -parallel ...): the
 // same sample decomposed over the P ranks (dem::World::decompose, P boxes
@@ -222,8 +224,30 @@ int main(int argc, char** argv)
             usage();
         }
         const auto tr0 = std::chrono::steady_clock::now();
-        dem::io::readState(world, samplePath);
-        n = world.particles().size();
+#ifdef BPMFOAM_MPI
+        if (comm)
+        {
+            // Each rank reads its own particles and what touches them,
+            // over the boxes decompose() would give the whole sample
+            if (cells[0] == 0)
+            {
+                cells = {comm->size(), 1, 1};
+            }
+            dem::io::readStateDecomposed
+            (
+                world, samplePath, comm,
+                dem::io::fileDecomposition(samplePath, cells, balance)
+            );
+            std::uint64_t own = world.nOwned();
+            comm->sum(&own, 1);
+            n = std::size_t(own);
+        }
+        else
+#endif
+        {
+            dem::io::readState(world, samplePath);
+            n = world.particles().size();
+        }
         L = world.wall(dem::BoxWall::zMax).point.z
           - world.wall(dem::BoxWall::zMin).point.z;
         const double tRead = std::chrono::duration<double>
@@ -269,7 +293,7 @@ int main(int argc, char** argv)
         }
     }
 #ifdef BPMFOAM_MPI
-    if (comm)
+    if (comm && !world.decomposed())
     {
         if (cells[0] == 0)
         {

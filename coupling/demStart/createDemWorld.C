@@ -28,15 +28,27 @@ using namespace Foam;
 //- Bonds, bonds per particle and coordination number, for the log
 void reportSample(const dem::World& world)
 {
-    const label nParticles = label(world.particles().size());
-    Info<< "    " << nParticles << " particles, " << label(world.nBonds())
-        << " bonds, " << scalar(2*world.nBonds())/max(nParticles, 1)
+    // A decomposed world's sums over the processors (each holds its own
+    // particles and the bonds and contacts it owns)
+    label nParticles = label(world.nOwned());
+    label nBonds = label(world.nBonds());
+    label nContacts = label(world.nContacts());
+    if (world.decomposed())
+    {
+        reduce(nParticles, sumOp<label>());
+        reduce(nBonds, sumOp<label>());
+        reduce(nContacts, sumOp<label>());
+    }
+    Info<< "    " << nParticles << " particles, " << nBonds
+        << " bonds, " << scalar(2*nBonds)/max(nParticles, 1)
         << " bonds per particle, coordination number "
-        << scalar(2*world.nContacts())/max(nParticles, 1) << nl;
+        << scalar(2*nContacts)/max(nParticles, 1) << nl;
 }
 
 
-//- The restart: state and stage of the start time
+//- The restart: state and stage of the start time. A decomposed DEM
+//  (bpm::demDecomposed) reads the state when it is decomposed
+//  (bpm::decomposeDem), each processor its own part: here only the stage
 void readRestart
 (
     const Time& runTime,
@@ -46,8 +58,11 @@ void readRestart
 )
 {
     Info<< "Reading the DEM state " << stateFile << endl;
-
-    dem::io::readState(world, stateFile);
+    const bool decomposed = bpm::demDecomposed(runTime);
+    if (!decomposed)
+    {
+        dem::io::readState(world, stateFile);
+    }
 
     // The loading programme's position: the stage entered last (its wall
     // settings and any bonding it did are part of the DEM state)
@@ -68,26 +83,31 @@ void readRestart
     bpm::demStages& stages = properties.stages();
     stages.setCurrent(demControl.get<label>("stage"));
 
-    Info<< "    " << label(world.particles().size()) << " particles, "
-        << label(world.nBonds()) << " bonds, DEM t = " << world.time()
-        << " s, stage "
+    if (!decomposed)
+    {
+        Info<< "    " << label(world.particles().size()) << " particles, "
+            << label(world.nBonds()) << " bonds, DEM t = " << world.time()
+            << " s,";
+    }
+    else
+    {
+        Info<< "   ";
+    }
+    Info<< " stage "
         << (stages.current() >= 0 ? stages.name(stages.current()) : word("none"))
         << nl;
 }
 
 
-//- The bonded sample of bpmGenerateSample
-void readSample
+//- The bonded sample of bpmGenerateSample, read (world: the sample's
+//  state, whole or decomposed): the parameters compared, the walls set
+void startSample
 (
     const fileName& sampleFile,
     bpm::demProperties& properties,
     dem::World& world
 )
 {
-    Info<< "Reading the bonded sample " << sampleFile << endl;
-
-    dem::io::readState(world, sampleFile);
-
     // The sample's parameters apply (its bonds' strengths were drawn from
     // them): say so for every entry of demProperties that differs
     {
@@ -243,23 +263,19 @@ void packSample
 
 dem::World Foam::bpm::createDemWorld
 (
-    const Time& runTime,
-    const boundBox& meshBounds,
+    const fvMesh& mesh,
     demProperties& properties
 )
 {
+    const Time& runTime = mesh.time();
+    const boundBox meshBounds(mesh.bounds());
     const bool restart = runTime.startTime().value() > 0;
-    fileName stateFile(runTime.timePath()/"uniform"/"dem.h5");
     // A decomposed run with parallel HDF5 wrote one file for all
     // processors, in processor0's directory
-    if (restart && Pstream::parRun() && !isFile(stateFile))
-    {
-        const fileName shared(sharedDemState(runTime));
-        if (isFile(shared))
-        {
-            stateFile = shared;
-        }
-    }
+    const fileName stateFile(restartDemState(runTime));
+    // Decomposed, each processor reads its part of a state or sample file
+    // as it decomposes it (bpm::decomposeDem)
+    const bool decomposed = demDecomposed(runTime);
 
     if (restart && !isFile(stateFile))
     {
@@ -301,14 +317,31 @@ dem::World Foam::bpm::createDemWorld
     if (restart)
     {
         readRestart(runTime, stateFile, properties, world);
+        if (decomposed)
+        {
+            decomposeDem(mesh, world, stateFile);
+        }
     }
     else if (!sampleFile.empty())
     {
-        readSample(sampleFile, properties, world);
+        Info<< "Reading the bonded sample " << sampleFile << endl;
+        if (decomposed)
+        {
+            decomposeDem(mesh, world, sampleFile);
+        }
+        else
+        {
+            dem::io::readState(world, sampleFile);
+        }
+        startSample(sampleFile, properties, world);
     }
     else
     {
         packSample(meshBounds, properties, world);
+        if (decomposed)
+        {
+            decomposeDem(mesh, world);
+        }
     }
 
     return world;

@@ -20,7 +20,13 @@ Description
       - packing (time 0, otherwise): demProperties' sample box packed,
         its particles and six walls added, the contacts bonded unless
         bondAtStart is no, the walls' settings from the start.
-    The world returned is initialised (neighbour lists, time step).
+    The world returned is initialised (neighbour lists, time step). In a
+    parallel run whose DEM is decomposed (bpm::demDecomposed) it is
+    decomposed to the processor meshes (bpm::decomposeDem); a state or
+    sample file is then read in part by each processor: its own rows of a
+    restart that the same decomposition wrote (bit for bit), otherwise its
+    own particles and what touches them (dem::io::readStateDecomposed), so
+    that no processor holds the whole DEM.
 
     A missing state or sample file stops with a FatalError naming it (a
     FatalIOError naming sampleFile and demProperties for the sample); a
@@ -29,7 +35,7 @@ Description
 
 Usage
     \verbatim
-    dem::World demWorld(bpm::createDemWorld(runTime, mesh.bounds(), props));
+    dem::World demWorld(bpm::createDemWorld(mesh, props));
     \endverbatim
 
 SourceFiles
@@ -40,8 +46,7 @@ SourceFiles
 #ifndef bpmCreateDemWorld_H
 #define bpmCreateDemWorld_H
 
-#include "boundBox.H"
-#include "Time.H"
+#include "fvMesh.H"
 
 #include "demProperties.H"
 
@@ -54,13 +59,13 @@ namespace Foam
 namespace bpm
 {
 
-//- The DEM world of a run starting at runTime's start time; meshBounds:
-//  the fluid mesh's, which a packed sample box should lie in. Sets the
-//  stages' initial (time 0) or current (restart) position.
+//- The DEM world of a run on mesh starting at its time's start time (a
+//  packed sample box should lie in the mesh), decomposed to the
+//  processor meshes where the run's DEM is. Sets the stages' initial
+//  (time 0) or current (restart) position. Collective in parallel.
 dem::World createDemWorld
 (
-    const Time& runTime,
-    const boundBox& meshBounds,
+    const fvMesh& mesh,
     demProperties& properties
 );
 

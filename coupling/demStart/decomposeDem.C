@@ -12,6 +12,8 @@ License
 #include "boundBox.H"
 
 #include "dem/parallel/MpiCommunicator.hpp"
+#include "dem/io/StateFile.hpp"
+#include "OSspecific.H"
 
 #include <stdexcept>
 
@@ -45,13 +47,13 @@ Foam::IOdictionary decomposeParDict(const Foam::Time& runTime)
 
 // * * * * * * * * * * * * * * * * Functions * * * * * * * * * * * * * * * //
 
-bool Foam::bpm::decomposeDem(const fvMesh& mesh, dem::World& world)
+bool Foam::bpm::demDecomposed(const Time& runTime)
 {
     if (!Pstream::parRun())
     {
         return false;
     }
-    const IOdictionary dict(decomposeParDict(mesh.time()));
+    const IOdictionary dict(decomposeParDict(runTime));
     const word mode(dict.getOrDefault<word>("demDecomposition", "decomposed"));
     if (mode != "decomposed" && mode != "replicated")
     {
@@ -61,10 +63,37 @@ bool Foam::bpm::decomposeDem(const fvMesh& mesh, dem::World& world)
             << " mesh's box, the default) or replicated (every processor"
             << " runs the whole DEM)" << nl << exit(FatalIOError);
     }
-    if (mode == "replicated")
+    return mode == "decomposed";
+}
+
+
+Foam::fileName Foam::bpm::restartDemState(const Time& runTime)
+{
+    const fileName own(runTime.timePath()/"uniform"/"dem.h5");
+    if (Pstream::parRun() && !isFile(own))
+    {
+        const fileName shared(sharedDemState(runTime));
+        if (isFile(shared))
+        {
+            return shared;
+        }
+    }
+    return own;
+}
+
+
+bool Foam::bpm::decomposeDem
+(
+    const fvMesh& mesh,
+    dem::World& world,
+    const fileName& stateFile
+)
+{
+    if (!demDecomposed(mesh.time()))
     {
         return false;
     }
+    const IOdictionary dict(decomposeParDict(mesh.time()));
     const label nProcs = Pstream::nProcs();
 
     const word method(dict.get<word>("method"));
@@ -154,13 +183,20 @@ bool Foam::bpm::decomposeDem(const fvMesh& mesh, dem::World& world)
         }
     }
 
-    const scalar shell = world.defaultGhostShell() + overlap;
+    const auto comm = std::make_shared<dem::MpiCommunicator>(MPI_COMM_WORLD);
+    // A file: each processor's own rows of one that this decomposition
+    // wrote, else its own particles and what touches them
+    bool ownRows = false;
     try
     {
-        world.decompose
-        (
-            std::make_shared<dem::MpiCommunicator>(MPI_COMM_WORLD), d, shell
-        );
+        if (!stateFile.empty())
+        {
+            ownRows = dem::io::readStateDecomposed(world, stateFile, comm, d, overlap);
+        }
+        else
+        {
+            world.decompose(comm, d, world.defaultGhostShell() + overlap);
+        }
     }
     catch (const std::invalid_argument& e)
     {
@@ -188,6 +224,7 @@ bool Foam::bpm::decomposeDem(const fvMesh& mesh, dem::World& world)
                 << flatOutput(scalarList(d.cuts[a].begin(), d.cuts[a].end()));
         }
     }
+    const scalar shell = world.ghostShell();
     Info<< "), ghost shell " << shell << " m (overlap of the meshes "
         << overlap << " m); particles own/ghosts per processor:";
     forAll(nOwn, r)
@@ -195,6 +232,14 @@ bool Foam::bpm::decomposeDem(const fvMesh& mesh, dem::World& world)
         Info<< ' ' << nOwn[r] << '/' << nGhost[r];
     }
     Info<< endl;
+    if (!stateFile.empty())
+    {
+        Info<< "    each processor read "
+            << (ownRows ? "its own rows" : "its own particles and what touches them")
+            << ": " << returnReduce(label(world.nOwned()), sumOp<label>())
+            << " particles, " << label(world.nBondsTotal()) << " bonds, DEM t = "
+            << world.time() << " s" << endl;
+    }
     return true;
 }
 

@@ -67,8 +67,33 @@ namespace bpm
 //  (the default), decompose world (the whole world, the same on every
 //  processor) over the processors, each one's DEM box holding its mesh,
 //  and return true. Collective. Serial or replicated: false, world as it
-//  was.
-bool decomposeDem(const fvMesh& mesh, dem::World& world);
+//  was. With a stateFile (a restart's state or a sample, world not read
+//  yet): world becomes the file's state decomposed so. When a decomposed
+//  run over the same processor boxes wrote the file, each processor
+//  reads its own rows back (dem::io::readStatePart): the restart goes on
+//  bit for bit as the uninterrupted run. Otherwise (another number of
+//  processors, other boxes, a serial run's file, a bpmGenerateSample
+//  sample) each processor reads its own particles and the pairs, bonds
+//  and particles that touch them (dem::io::readStateDecomposed): the
+//  world that reading the whole file and decomposing it gives. No
+//  processor holds the whole DEM either way.
+bool decomposeDem
+(
+    const fvMesh& mesh,
+    dem::World& world,
+    const fileName& stateFile = fileName::null
+);
+
+//- Is the DEM of this run decomposed over the processors (a parallel run
+//  whose decomposeParDict's demDecomposition is decomposed, the default)?
+//  Then a state or sample file is read by decomposeDem (stateFile),
+//  not before. FatalIOError on a demDecomposition that is neither word.
+bool demDecomposed(const Time& runTime);
+
+//- The DEM state file a run restarting at runTime's start time reads:
+//  <time>/uniform/dem.h5 of this processor or, where a decomposed run
+//  wrote one file for all processors, processor0's (sharedDemState)
+fileName restartDemState(const Time& runTime);
 
 //- Collective: the whole of a decomposed world as a serial World (a copy
 //  of world when not decomposed)

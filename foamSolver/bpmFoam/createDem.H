@@ -24,10 +24,11 @@ scalar progressPressure = -GREAT;
 // (coupling/demStart/createDemWorld.H)
 const bool demRestart = runTime.startTime().value() > 0;
 
-dem::World demWorld
-(
-    bpm::createDemWorld(runTime, mesh.bounds(), demProperties)
-);
+// In parallel the DEM is decomposed to the processor meshes (the default;
+// decomposeParDict's demDecomposition replicated: every processor runs the
+// whole DEM; coupling/demStart/decomposeDem.H), each processor reading its
+// part of a state or sample file
+dem::World demWorld(bpm::createDemWorld(mesh, demProperties));
 
 // Escape (demEscape.H): a particle further than escapeMargin [m] outside a
 // wall's plane stops the run. Default: two of the largest particle
@@ -39,6 +40,10 @@ scalar demEscapeMargin = 0;
     for (const double r : demWorld.particles().radius)
     {
         rMax = std::max(rMax, r);
+    }
+    if (demWorld.decomposed())
+    {
+        reduce(rMax, maxOp<double>());
     }
     demEscapeMargin =
         demProperties.getOrDefault<scalar>("escapeMargin", 4*rMax);
@@ -52,10 +57,6 @@ scalar demEscapeMargin = 0;
     }
 }
 
-// In parallel the DEM is decomposed to the processor meshes (the default;
-// decomposeParDict's demDecomposition replicated: every processor runs the
-// whole DEM; coupling/demStart/decomposeDem.H)
-bpm::decomposeDem(mesh, demWorld);
 
 // The DEM's particles: with the decomposed DEM, the processors' own summed
 const auto demParticleCount = [&demWorld]()

@@ -1237,20 +1237,25 @@ void World::restore(WorldState&& s)
     n.wallPairs_ = std::move(s.wallPairs);
     n.symmetryPlanes_ = std::move(s.symmetryPlanes);
     n.breaks_ = std::move(s.breaks);
-    const StepCounters& c = s.counters;
-    n.time_ = c.time;
-    n.dt_ = c.timeStep;
-    n.eventPressure_ = c.eventPressure;
-    n.skin_ = c.skin;
-    n.maxDisplacement2_ = c.maxDisplacement2;
-    n.wallDisplacement_ = c.wallDisplacement;
-    n.nextId_ = c.nextId;
-    n.nScaled_ = c.nDensityScaled;
-    n.stats_.steps = c.steps;
-    n.stats_.rebuilds = c.rebuilds;
-    n.valid_ = c.valid;
-    n.sorted_ = c.sorted;
+    n.setCounters(s.counters);
     *this = std::move(n);
+}
+
+
+void World::setCounters(const StepCounters& c)
+{
+    time_ = c.time;
+    dt_ = c.timeStep;
+    eventPressure_ = c.eventPressure;
+    skin_ = c.skin;
+    maxDisplacement2_ = c.maxDisplacement2;
+    wallDisplacement_ = c.wallDisplacement;
+    nextId_ = c.nextId;
+    nScaled_ = c.nDensityScaled;
+    stats_.steps = c.steps;
+    stats_.rebuilds = c.rebuilds;
+    valid_ = c.valid;
+    sorted_ = c.sorted;
 }
 
 } // namespace dem

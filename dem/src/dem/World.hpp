@@ -109,6 +109,15 @@ struct WorldStatePart
         firstWallPair = 0;
     std::uint64_t rowsParticles = 0, rowsPairs = 0, rowsBonds = 0,
         rowsWallPairs = 0;
+    //- The layout of the writing world, which World::restorePart takes
+    //  back on as many ranks: its boxes and ghost shell, and per rank
+    //  its rows of each table, its largest displacement since the last
+    //  rebuild and its count of density-scaled particles
+    Decomposition decomposition;
+    double shell = 0.0;
+    std::vector<std::uint64_t> rankParticles, rankPairs, rankBonds,
+        rankWallPairs, rankDensityScaled;
+    std::vector<double> rankMaxDisplacement2;
 };
 
 class World
@@ -264,6 +273,13 @@ public:
     //  bond's gap tolerance [m] (a caller whose boxes overlap by e, such as
     //  a fluid decomposition's, passes this + e)
     double defaultGhostShell() const;
+    //- The same for particles of radii in [rMin, rMax] under these
+    //  parameters (a world not yet read whole)
+    static double defaultGhostShell
+    (
+        double rMin, double rMax, const IntegrationParameters& integration,
+        const BondParameters& bond
+    );
 
     //- Collective: every rank's own particles, sorted by id, on every rank
     Particles gatherParticles() const;
@@ -285,6 +301,19 @@ public:
     //  gatherState() gives). Throws std::invalid_argument on an index out
     //  of range.
     static WorldState inIdOrder(WorldState&& state);
+    //- Collective: become this rank's part of a decomposed world, as
+    //  statePart() gave it on this rank of as many ranks (part.state: its
+    //  own particles and the rows it owns, indexed by the rows of the
+    //  whole file; first*, rows* and rank*: the layout), decomposed over
+    //  part.decomposition with part.shell. The own particles keep their
+    //  order, the ghosts are those the writing world had (the owners'
+    //  particles within the shell of another box at the last rebuild),
+    //  and every list its order, so the run goes on bit for bit as the
+    //  written world would have (io::readStatePart). Throws
+    //  std::invalid_argument on every rank, this world unchanged, when
+    //  any rank's part is inconsistent (a count, an index out of range,
+    //  a row whose particles are not here).
+    void restorePart(std::shared_ptr<Communicator> comm, WorldStatePart&& part);
     //- The communicator of a decomposed world (null when not decomposed)
     const Communicator* communicator() const { return comm_.get(); }
     //- This process's rank (0 when not decomposed)
@@ -401,6 +430,8 @@ private:
     );
     void rebuild();
     void reorder();
+    //- The step loop's scalars from a saved state (restore, restorePart)
+    void setCounters(const StepCounters& c);
     void computeTimeStep();
     //- Contact and bond forces; increments over dt (0: evaluate only)
     void computeForces(double dt);

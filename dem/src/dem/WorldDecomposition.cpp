@@ -16,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -393,8 +394,18 @@ double World::defaultGhostShell() const
         rMin = *std::min_element(p_.radius.begin(), p_.radius.end());
         rMax = *std::max_element(p_.radius.begin(), p_.radius.end());
     }
-    const double skin = integration_.skin > 0 ? integration_.skin : 0.5*rMin;
-    return 2.0*rMax + skin + std::max(0.0, bond_.gapTolerance);
+    return defaultGhostShell(rMin, rMax, integration_, bond_);
+}
+
+
+double World::defaultGhostShell
+(
+    double rMin, double rMax, const IntegrationParameters& integration,
+    const BondParameters& bond
+)
+{
+    const double skin = integration.skin > 0 ? integration.skin : 0.5*rMin;
+    return 2.0*rMax + skin + std::max(0.0, bond.gapTolerance);
 }
 
 
@@ -1208,16 +1219,27 @@ WorldStatePart World::statePart() const
         w.put(std::uint64_t(pr.size()));
         w.put(std::uint64_t(br.size()));
         w.put(std::uint64_t(wallPairs_.size()));
+        w.put(std::uint64_t(nScaled_));
+        w.put(maxDisplacement2_);
     }
     const std::vector<std::vector<char>> counts = comm_->allGather(mine);
+    part.decomposition = decomposition_;
+    part.shell = shell_;
     for (int r = 0; r < nRanks; ++r)
     {
         ByteReader rd(counts[std::size_t(r)]);
-        const std::uint64_t c[4] =
+        const std::uint64_t c[5] =
         {
             rd.get<std::uint64_t>(), rd.get<std::uint64_t>(),
-            rd.get<std::uint64_t>(), rd.get<std::uint64_t>()
+            rd.get<std::uint64_t>(), rd.get<std::uint64_t>(),
+            rd.get<std::uint64_t>()
         };
+        part.rankParticles.push_back(c[0]);
+        part.rankPairs.push_back(c[1]);
+        part.rankBonds.push_back(c[2]);
+        part.rankWallPairs.push_back(c[3]);
+        part.rankDensityScaled.push_back(c[4]);
+        part.rankMaxDisplacement2.push_back(rd.get<double>());
         if (r < me)
         {
             part.firstParticle += c[0];
@@ -1286,6 +1308,271 @@ WorldStatePart World::statePart() const
     }
     fillReplicated(s, nBondsTotal());
     return part;
+}
+
+
+void World::restorePart(std::shared_ptr<Communicator> comm, WorldStatePart&& part)
+{
+    if (!comm)
+    {
+        throw std::invalid_argument("dem::World::restorePart: no communicator");
+    }
+    if (comm_)
+    {
+        throw std::logic_error("dem::World::restorePart: already decomposed");
+    }
+    const int nRanks = comm->size(), me = comm->rank();
+    const auto nr = std::size_t(nRanks);
+    WorldState& s = part.state;
+    const std::size_t np = s.particles.size();
+    const std::uint64_t first = part.firstParticle;
+
+    // Every rank learns whether any rank's part is wrong before going on,
+    // so that none is left waiting in an exchange
+    std::string error;
+    const auto agree = [&](const char* stage)
+    {
+        double bad = error.empty() ? 0.0 : 1.0;
+        comm->max(&bad, 1);
+        if (bad > 0)
+        {
+            throw std::invalid_argument
+            (
+                "dem::World::restorePart: "
+              + (error.empty() ? std::string("another rank's part is inconsistent (") + stage + ")" : error)
+            );
+        }
+    };
+    const auto fail = [&](const std::string& what)
+    {
+        if (error.empty())
+        {
+            error = what;
+        }
+    };
+    const Decomposition& d = part.decomposition;
+    for
+    (
+        const std::vector<std::uint64_t>* v :
+        {
+            &part.rankParticles, &part.rankPairs, &part.rankBonds,
+            &part.rankWallPairs, &part.rankDensityScaled
+        }
+    )
+    {
+        if (v->size() != nr)
+        {
+            fail("the layout is of " + std::to_string(v->size()) + " ranks, not "
+                + std::to_string(nRanks));
+        }
+    }
+    if (part.rankMaxDisplacement2.size() != nr)
+    {
+        fail("the layout's displacements are not one per rank");
+    }
+    if (d.nDomains() != nRanks)
+    {
+        fail("a decomposition of " + std::to_string(d.nDomains())
+            + " boxes for " + std::to_string(nRanks) + " ranks");
+    }
+    if (!(part.shell > 0) || d.thinnest() < part.shell)
+    {
+        fail("the ghost shell " + std::to_string(part.shell)
+            + " m is not positive or wider than a box");
+    }
+    if (error.empty())
+    {
+        if (part.rankParticles[std::size_t(me)] != np)
+        {
+            fail(std::to_string(np) + " particles where the layout says "
+                + std::to_string(part.rankParticles[std::size_t(me)]));
+        }
+        if (part.rankPairs[std::size_t(me)] != s.pairs.size()
+         || part.rankBonds[std::size_t(me)] != s.bonds.size()
+         || part.rankWallPairs[std::size_t(me)] != s.wallPairs.size())
+        {
+            fail("the pairs, bonds or wall pairs are not the layout's count");
+        }
+    }
+    s.particles.forEachArray
+    (
+        [&](const char* name, const auto& a)
+        {
+            if (a.size() != np)
+            {
+                fail(std::string("particle array ") + name + " has "
+                    + std::to_string(a.size()) + " rows, not " + std::to_string(np));
+            }
+        }
+    );
+    if (s.counters.valid && s.rebuildPositions.size() != np)
+    {
+        fail("the rebuild positions are not one per particle");
+    }
+    if (!s.rolling.empty() && s.rolling.size() != s.pairs.size())
+    {
+        fail("the rolling moments are not one per pair");
+    }
+    std::unique_ptr<World> made;
+    try
+    {
+        // A fresh world checks the parameters
+        made = std::make_unique<World>(s.contact, s.bond, s.integration);
+    }
+    catch (const std::invalid_argument& e)
+    {
+        fail(e.what());
+    }
+    agree("counts");
+    World& n = *made;
+    n.random_.setState(s.rng);
+    n.p_ = std::move(s.particles);
+    n.x0_ = std::move(s.rebuildPositions);
+    n.comm_ = comm;
+    n.decomposition_ = d;
+    n.shell_ = part.shell;
+    n.nOwned_ = np;
+    n.sendBuffers_.assign(nr, {});
+    n.recvBuffers_.assign(nr, {});
+
+    // The ghosts: each own particle within the shell of another's box at
+    // the last rebuild, in own order, as redistribute() sent them, with
+    // its rebuild position and its row of the file
+    const std::vector<Vec3>& at = n.x0_.size() == np ? n.x0_ : n.p_.x;
+    const double shell2 = part.shell*part.shell;
+    n.ghostSend_.assign(nr, {});
+    for (int r = 0; r < nRanks; ++r)
+    {
+        std::vector<char>& b = n.sendBuffers_[std::size_t(r)];
+        b.clear();
+        if (r == me)
+        {
+            continue;
+        }
+        ByteWriter w(b);
+        for (std::size_t i = 0; i < np; ++i)
+        {
+            if (d.distance2(r, at[i]) < shell2)
+            {
+                n.ghostSend_[std::size_t(r)].push_back(std::int32_t(i));
+                packParticle(w, n.p_, i);
+                w.put(at[i]);
+                w.put(std::int64_t(first + i));
+            }
+        }
+    }
+    comm->exchange(n.sendBuffers_, n.recvBuffers_);
+    std::unordered_map<std::int64_t, std::int32_t> ghostOfRow;
+    n.ghostBegin_.assign(nr + 1, np);
+    for (int r = 0; r < nRanks; ++r)
+    {
+        n.ghostBegin_[std::size_t(r)] = n.p_.size();
+        ByteReader rd(n.recvBuffers_[std::size_t(r)]);
+        while (!rd.done())
+        {
+            unpackParticle(rd, n.p_);
+            const Vec3 x0 = rd.get<Vec3>();
+            if (n.x0_.size() >= np)
+            {
+                n.x0_.push_back(x0);
+            }
+            ghostOfRow.emplace(rd.get<std::int64_t>(), std::int32_t(n.p_.size() - 1));
+        }
+    }
+    n.ghostBegin_[nr] = n.p_.size();
+
+    // Every list in this rank's indices, in the order it was written
+    const auto local = [&](std::int64_t row) -> std::int32_t
+    {
+        if (row >= std::int64_t(first) && row < std::int64_t(first + np))
+        {
+            return std::int32_t(row - std::int64_t(first));
+        }
+        const auto it = ghostOfRow.find(row);
+        if (it == ghostOfRow.end())
+        {
+            fail("particle row " + std::to_string(row)
+                + " of a pair or bond is neither this rank's nor a ghost");
+            return -1;
+        }
+        return it->second;
+    };
+    const auto ownsRow = [&](std::int32_t a, std::int32_t b)
+    {
+        return a >= 0 && b >= 0
+            && std::size_t(n.p_.id[std::size_t(a)] < n.p_.id[std::size_t(b)] ? a : b) < np;
+    };
+    const std::int64_t firstBond = std::int64_t(part.firstBond);
+    const std::int64_t nb = std::int64_t(s.bonds.size());
+    for (Pair& c : s.pairs)
+    {
+        const std::int32_t a = local(c.i), b = local(c.j);
+        if (!ownsRow(a, b))
+        {
+            fail("a pair that is not this rank's");
+        }
+        c.i = a;
+        c.j = b;
+        if (c.bond >= 0)
+        {
+            if (c.bond < firstBond || c.bond >= firstBond + nb)
+            {
+                fail("a pair's bond row " + std::to_string(c.bond) + " is not this rank's");
+            }
+            c.bond = std::int32_t(c.bond - firstBond);
+        }
+    }
+    std::size_t nIntact = 0;
+    for (models::Bond& c : s.bonds)
+    {
+        const std::int32_t a = local(c.i), b = local(c.j);
+        if (!ownsRow(a, b))
+        {
+            fail("a bond that is not this rank's");
+        }
+        c.i = a;
+        c.j = b;
+        nIntact += c.alive ? 1 : 0;
+    }
+    for (WallPair& c : s.wallPairs)
+    {
+        const std::int64_t a = std::int64_t(c.p) - std::int64_t(first);
+        if (a < 0 || a >= std::int64_t(np) || c.wall < 0 || std::size_t(c.wall) >= s.walls.size())
+        {
+            fail("a wall pair's particle or wall is not this rank's");
+        }
+        c.p = std::int32_t(a);
+    }
+    if (error.empty())
+    {
+        try
+        {
+            n.pairs_.assign(std::move(s.pairs), std::move(s.rolling));
+            n.bonds_.assign
+            (
+                std::move(s.bonds), nIntact, std::move(s.faces),
+                std::move(s.elements)
+            );
+        }
+        catch (const std::invalid_argument& e)
+        {
+            fail(e.what());
+        }
+    }
+    agree("lists");
+
+    n.walls_ = std::move(s.walls);
+    n.wallPoint0_ = std::move(s.rebuildWallPoints);
+    n.wallPairs_ = std::move(s.wallPairs);
+    n.symmetryPlanes_ = std::move(s.symmetryPlanes);
+    // The whole log, on every rank
+    n.breaks_ = std::move(s.breaks);
+    n.breaksShared_ = n.breaks_.size();
+    // The counters, with this rank's own displacement and scaled count
+    n.setCounters(s.counters);
+    n.maxDisplacement2_ = part.rankMaxDisplacement2[std::size_t(me)];
+    n.nScaled_ = std::size_t(part.rankDensityScaled[std::size_t(me)]);
+    *this = std::move(n);
 }
 
 

@@ -29,6 +29,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <string>
@@ -52,7 +54,11 @@ Packing box(std::size_t n, std::uint64_t seed)
     return packBox(pp);
 }
 
-World bondedBox(const Packing& pk, bool flatJoint, std::uint64_t seed)
+World bondedBox
+(
+    const Packing& pk, bool flatJoint, std::uint64_t seed,
+    double strength = 1e12
+)
 {
     ContactParameters cp;
     cp.modulus = 1e8;
@@ -61,8 +67,10 @@ World bondedBox(const Packing& pk, bool flatJoint, std::uint64_t seed)
     BondParameters bp;
     bp.modulus = 1e8;
     bp.stiffnessRatio = 2.5;
-    bp.tensileStrength = 1e12;
-    bp.cohesion = 1e12;
+    bp.tensileStrength = strength;
+    bp.cohesion = strength;
+    bp.tensileStrengthStd = strength < 1e12 ? 0.3*strength : 0.0;
+    bp.cohesionStd = bp.tensileStrengthStd;
     bp.gapTolerance = 0.05e-3;
     if (flatJoint)
     {
@@ -168,23 +176,32 @@ bool sameBytes(const std::vector<T>& a, const std::vector<T>& b)
         && (a.empty() || std::memcmp(a.data(), b.data(), a.size()*sizeof(T)) == 0);
 }
 
-//- Two worlds' whole states, bit for bit (the break log field by field:
-//  its events have padding)
-bool sameState(const World& x, const World& y)
+//- Every per-particle array of two particle sets, bit for bit; the force
+//  and moment (a step's scratch on a ghost) of the first scratchRows only
+bool sameArrays
+(
+    const Particles& a, const Particles& b,
+    std::size_t scratchRows = std::size_t(-1)
+)
 {
-    const WorldState a = x.state(), b = y.state();
     bool same = true;
-    a.particles.forEachArray
+    a.forEachArray
     (
         [&](const char* name, const auto& u)
         {
-            b.particles.forEachArray
+            b.forEachArray
             (
                 [&](const char* other, const auto& v)
                 {
                     if constexpr (std::is_same_v<decltype(&u), decltype(&v)>)
                     {
-                        if (std::string(name) == other && !sameBytes(u, v))
+                        const std::string n(name);
+                        const std::size_t rows =
+                            n == "f" || n == "m" ? std::min(scratchRows, u.size()) : u.size();
+                        const bool ok = n != other
+                         || (u.size() == v.size()
+                          && (rows == 0 || std::memcmp(u.data(), v.data(), rows*sizeof(u[0])) == 0));
+                        if (!ok)
                         {
                             std::printf("differs: /particles/%s\n", name);
                             same = false;
@@ -194,6 +211,15 @@ bool sameState(const World& x, const World& y)
             );
         }
     );
+    return same;
+}
+
+//- Two worlds' whole states, bit for bit (the break log field by field:
+//  its events have padding)
+bool sameState(const World& x, const World& y)
+{
+    const WorldState a = x.state(), b = y.state();
+    bool same = sameArrays(a.particles, b.particles);
     const auto check = [&](bool ok, const char* what)
     {
         if (!ok)
@@ -231,6 +257,58 @@ bool sameState(const World& x, const World& y)
         check(norm(a.walls[k].point - b.walls[k].point) == 0
            && norm(a.walls[k].force - b.walls[k].force) == 0, "a wall");
     }
+    return same;
+}
+
+//- Two decomposed worlds' parts on this rank, bit for bit: every
+//  particle array of the own particles and of the ghosts (but the ghosts'
+//  force and moment, a step's scratch: a ghost's share, returned to its
+//  owner), the lists with their history (the pairs' links to their bonds
+//  where the lists are valid: decompose() leaves them to the first
+//  rebuild), the whole break log and the counters. Collective
+bool samePart(const World& x, const World& y)
+{
+    const std::size_t nOwn = x.nOwned();
+    bool same = nOwn == y.nOwned()
+        && x.particles().size() == y.particles().size();
+    same = sameArrays(x.particles(), y.particles(), nOwn) && same;
+    const auto check = [&](bool ok, const char* what)
+    {
+        if (!ok)
+        {
+            std::printf("differs: %s\n", what);
+            same = false;
+        }
+    };
+    check(sameBytes(x.rebuildPositions(), y.rebuildPositions()), "x0");
+    // The pairs field by field (not their padding)
+    const StepCounters a = x.counters(), b = y.counters();
+    const bool links = a.valid && b.valid;
+    bool pairs = x.pairs().size() == y.pairs().size();
+    for (std::size_t k = 0; pairs && k < x.pairs().size(); ++k)
+    {
+        const Pair& p = x.pairs()[k];
+        const Pair& q = y.pairs()[k];
+        pairs = p.i == q.i && p.j == q.j && (!links || p.bond == q.bond)
+            && std::memcmp(&p.fs, &q.fs, sizeof(Vec3)) == 0;
+    }
+    check(pairs, "pairs");
+    check(sameBytes(x.rollingMoments(), y.rollingMoments()), "rolling");
+    check(sameBytes(x.bonds(), y.bonds()), "bonds");
+    check(sameBytes(x.faces(), y.faces()), "faces");
+    check(sameBytes(x.faceElements(), y.faceElements()), "faceElements");
+    check(sameBytes(x.wallPairs(), y.wallPairs()), "wallPairs");
+    const std::vector<BreakEvent> ex = x.gatherBreaks(), ey = y.gatherBreaks();
+    bool breaks = ex.size() == ey.size();
+    for (std::size_t k = 0; breaks && k < ex.size(); ++k)
+    {
+        breaks = ex[k].time == ey[k].time && ex[k].idA == ey[k].idA
+            && ex[k].idB == ey[k].idB && ex[k].element == ey[k].element;
+    }
+    check(breaks, "breaks");
+    check(a.steps == b.steps && a.nBonds == b.nBonds && a.time == b.time
+       && a.sorted == b.sorted && a.valid == b.valid
+       && a.maxDisplacement2 == b.maxDisplacement2, "counters");
     return same;
 }
 
@@ -769,6 +847,178 @@ TEST_CASE("decomposed: the state file written by all ranks restarts a"
         if (demTestCommunicator->rank() == 0)
         {
             std::remove(path.c_str());
+        }
+    }
+}
+
+
+TEST_CASE("decomposed: a restart on as many ranks over the same boxes reads"
+          " each rank's rows and goes on bit for bit", "[mpi]")
+{
+    // The file holds its writers' layout only when every rank writes its
+    // rows (parallel HDF5, which the build links)
+    REQUIRE(demTestCommunicator->parallelFileAccess() >= 0);
+    const Packing pk = box(1500, 4);
+    for (const bool flat : {false, true})
+    {
+        // Bonds weak enough to break under the loading, and a re-sort at
+        // every other rebuild, so that migration, Morton order and the
+        // break log all change after the restart
+        World w = bondedBox(pk, flat, 6, 4e5);
+        IntegrationParameters ip = w.integration();
+        ip.sortInterval = 2;
+        w.setIntegration(ip);
+        confineAndLoad(w);
+        w.decompose(demTestCommunicator, along(0), 0.0, true);
+        w.initialise();
+        w.run(300);
+        const std::string path = "restartPart.h5";
+        io::writeState(w, path);
+        const std::size_t breaksAtWrite = w.gatherBreaks().size();
+        const std::uint64_t rebuildsAtWrite = w.counters().rebuilds;
+
+        World r(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+        REQUIRE(io::readStatePart(r, path, demTestCommunicator, w.decomposition()));
+        CHECK(r.decomposed());
+        CHECK(r.nOwned() == w.nOwned());
+        CHECK(r.particles().size() == w.particles().size());
+        CHECK(r.ghostShell() == w.ghostShell());
+        CHECK(r.nBondsTotal() == w.nBondsTotal());
+
+        // Another decomposition, or a serial World's file: not this
+        // file's layout, the world untouched
+        Decomposition other = w.decomposition();
+        other.lo.x -= 1e-4;
+        World u(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+        CHECK(!io::readStatePart(u, path, demTestCommunicator, other));
+        CHECK(u.particles().size() == 0);
+        CHECK(!u.decomposed());
+
+        w.run(500);
+        r.run(500);
+        const std::size_t breaks = w.gatherBreaks().size();
+        std::printf
+        (
+            "restart of each rank's rows (%s, %d ranks): %zu breaks before the"
+            " write, %zu after; %llu rebuilds after\n",
+            flat ? "flat joints" : "parallel bonds", demTestCommunicator->size(),
+            breaksAtWrite, breaks - breaksAtWrite,
+            static_cast<unsigned long long>(w.counters().rebuilds - rebuildsAtWrite)
+        );
+        // The test means something only if the run after the restart
+        // breaks bonds and rebuilds (migration, re-sorting)
+        CHECK(breaks > breaksAtWrite);
+        CHECK(w.counters().rebuilds >= rebuildsAtWrite + 2);
+        // Each rank's part, bit for bit
+        CHECK(r.nOwned() == w.nOwned());
+        CHECK(r.particles().size() == w.particles().size());
+        CHECK(r.particles().id == w.particles().id);
+        CHECK(sameBytes(r.particles().x, w.particles().x));
+        CHECK(sameBytes(r.particles().f, w.particles().f));
+        // and the whole state
+        WorldState sa = w.gatherState(), sb = r.gatherState();
+        World a(sa.contact, sa.bond, sa.integration);
+        World b(sb.contact, sb.bond, sb.integration);
+        a.restore(std::move(sa));
+        b.restore(std::move(sb));
+        CHECK(sameState(a, b));
+        w.anyRank(false);
+        if (demTestCommunicator->rank() == 0)
+        {
+            std::remove(path.c_str());
+        }
+    }
+}
+
+
+TEST_CASE("decomposed: a state file read in part by each rank is the world"
+          " that reading it whole and decomposing it gives", "[mpi]")
+{
+    const Packing pk = box(1500, 4);
+    const std::shared_ptr<Communicator>& comm = demTestCommunicator;
+    for (const bool flat : {false, true})
+    {
+        // A serial World's file, with breaks, contact history, servo walls
+        World serial = bondedBox(pk, flat, 6, 4e5);
+        confineAndLoad(serial);
+        serial.initialise();
+        serial.run(200);
+        const std::string path = "readInPart.h5";
+        if (comm->rank() == 0)
+        {
+            io::writeState(serial, path);
+        }
+        double wait = 0;
+        comm->max(&wait, 1);
+        // and the file of that world decomposed along x (rows rank by rank)
+        World byX = serial;
+        byX.decompose(comm, along(0));
+        byX.run(50);
+        const std::string pathX = "readInPartX.h5";
+        io::writeState(byX, pathX);
+
+        for (const std::string& file : {path, pathX})
+        {
+            for (const int axis : {1, 2})
+            {
+                // The reference: the whole state on every rank, decomposed
+                World whole(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+                io::readState(whole, file);
+                whole.decompose(comm, along(axis), whole.defaultGhostShell() + 1e-4, true);
+                World part(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+                CHECK(!io::readStateDecomposed(part, file, comm, whole.decomposition(), 1e-4));
+                CHECK(part.ghostShell() == whole.ghostShell());
+                CHECK(samePart(part, whole));
+                whole.run(200);
+                part.run(200);
+                CHECK(samePart(part, whole));
+                std::printf
+                (
+                    "read in part (%s, %s file, along %d, %d ranks): %zu own,"
+                    " %zu ghosts, %zu breaks\n",
+                    flat ? "flat joints" : "parallel bonds",
+                    file == path ? "serial" : "decomposed", axis, comm->size(),
+                    part.nOwned(), part.particles().size() - part.nOwned(),
+                    part.gatherBreaks().size()
+                );
+            }
+        }
+        // The decomposed file on its own decomposition: each rank's rows
+        World same(ContactParameters{}, BondParameters{}, IntegrationParameters{});
+        CHECK(io::readStateDecomposed(same, pathX, comm, byX.decomposition()));
+        CHECK(samePart(same, byX));
+        comm->max(&wait, 1);
+
+        // A file cut short: every rank throws, naming it, its world as it was
+        const std::string cut = "readInPartCut.h5";
+        if (comm->rank() == 0)
+        {
+            std::ifstream in(path, std::ios::binary);
+            std::string bytes((std::istreambuf_iterator<char>(in)), {});
+            std::ofstream(cut, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()/2));
+        }
+        comm->max(&wait, 1);
+        World kept = byX;
+        bool threw = false;
+        try
+        {
+            io::readStateDecomposed(kept, cut, comm, byX.decomposition());
+        }
+        catch (const io::StateFileError& e)
+        {
+            threw = std::string(e.what()).find(cut) != std::string::npos;
+        }
+        CHECK(threw);
+        CHECK(samePart(kept, byX));
+        comm->max(&wait, 1);
+        if (comm->rank() == 0)
+        {
+            std::remove(cut.c_str());
+        }
+        if (comm->rank() == 0)
+        {
+            std::remove(path.c_str());
+            std::remove(pathX.c_str());
         }
     }
 }

@@ -1,5 +1,6 @@
 #include "dem/io/StateFile.hpp"
 #include "dem/World.hpp"
+#include "dem/parallel/Communicator.hpp"
 
 #include <hdf5.h>
 
@@ -7,6 +8,9 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <limits>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -210,6 +214,36 @@ struct Reader
     const Context& ctx;
     hid_t group;
     std::string path;
+    //- The rows read: [first, first + count) of a table that one rank of
+    //  a decomposed world wrote its part of; all (count: npos) otherwise
+    std::uint64_t first = 0;
+    std::uint64_t count = std::uint64_t(-1);
+    //- Or these rows (increasing), read in chunks: a rank's particles and
+    //  the rows of the lists that touch them, of a file it reads in part
+    const std::vector<std::uint64_t>* selection = nullptr;
+
+    //- Rows in a chunk of a selection's read
+    static constexpr hsize_t chunkRows = 65536;
+
+    //- The number of rows of a dataset
+    std::uint64_t rows(const char* name) const
+    {
+        const std::string where = path + "/" + name;
+        if (H5Lexists(group, name, H5P_DEFAULT) <= 0)
+        {
+            ctx.fail(where, "missing dataset");
+        }
+        Handle set(H5Dopen2(group, name, H5P_DEFAULT), H5Dclose);
+        Handle space(set.valid() ? H5Dget_space(set) : hid_t(-1), H5Sclose);
+        hsize_t dims[2] = {0, 0};
+        if (!space.valid() || H5Sget_simple_extent_ndims(space) < 1
+         || H5Sget_simple_extent_ndims(space) > 2
+         || H5Sget_simple_extent_dims(space, dims, nullptr) < 0)
+        {
+            ctx.fail(where, "cannot open dataset");
+        }
+        return dims[0];
+    }
 
     //- Read a dataset of rank 1 (width 0) or rank 2 (n x width)
     template<class T>
@@ -237,22 +271,123 @@ struct Reader
         {
             ctx.fail(where, "expected " + std::to_string(width) + " columns");
         }
-        if (expected != std::size_t(-1) && dims[0] != expected)
+        if (selection)
+        {
+            return selected<T>(where, set, space, wantRank, width, dims[0], expected);
+        }
+        const bool window = count != std::uint64_t(-1);
+        if (window && dims[0] < first + count)
+        {
+            ctx.fail
+            (
+                where, "expected at least " + std::to_string(first + count)
+              + " rows, found " + std::to_string(dims[0])
+            );
+        }
+        const hsize_t nRows = window ? hsize_t(count) : dims[0];
+        if (expected != std::size_t(-1) && nRows != expected)
         {
             ctx.fail
             (
                 where, "expected " + std::to_string(expected) + " rows, found "
-              + std::to_string(dims[0])
+              + std::to_string(nRows)
             );
         }
-        std::vector<T> v(dims[0]*(width > 0 ? hsize_t(width) : 1));
-        if
-        (
-            !v.empty()
-         && H5Dread(set, h5type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0
-        )
+        const hsize_t columns = width > 0 ? hsize_t(width) : 1;
+        std::vector<T> v(nRows*columns);
+        if (v.empty())
+        {
+            return v;
+        }
+        herr_t status = -1;
+        if (window)
+        {
+            // This rank's rows only
+            const hsize_t start[2] = {hsize_t(first), 0};
+            const hsize_t extent[2] = {nRows, columns};
+            Handle mem(H5Screate_simple(wantRank, extent, nullptr), H5Sclose);
+            if
+            (
+                mem.valid()
+             && H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, extent, nullptr) >= 0
+            )
+            {
+                status = H5Dread(set, h5type<T>(), mem, space, H5P_DEFAULT, v.data());
+            }
+        }
+        else
+        {
+            status = H5Dread(set, h5type<T>(), H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+        }
+        if (status < 0)
         {
             ctx.fail(where, "read failed (corrupt data)");
+        }
+        return v;
+    }
+
+    //- The selection's rows of a dataset of `total` rows, chunk by chunk
+    //  (a chunk where the selection has a row), so that no more than a
+    //  chunk beside them is held
+    template<class T>
+    std::vector<T> selected
+    (
+        const std::string& where, hid_t set, hid_t space, int wantRank,
+        int width, hsize_t total, std::size_t expected
+    ) const
+    {
+        const std::vector<std::uint64_t>& sel = *selection;
+        if (expected != std::size_t(-1) && sel.size() != expected)
+        {
+            ctx.fail
+            (
+                where, "expected " + std::to_string(expected) + " rows, found "
+              + std::to_string(sel.size())
+            );
+        }
+        const hsize_t columns = width > 0 ? hsize_t(width) : 1;
+        std::vector<T> v(sel.size()*columns);
+        if (sel.empty())
+        {
+            return v;
+        }
+        if (sel.back() >= total)
+        {
+            ctx.fail
+            (
+                where, "expected at least " + std::to_string(sel.back() + 1)
+              + " rows, found " + std::to_string(total)
+            );
+        }
+        std::vector<T> buffer;
+        std::size_t k = 0;
+        while (k < sel.size())
+        {
+            const hsize_t start[2] = {hsize_t(sel[k]), 0};
+            const hsize_t extent[2] =
+            {
+                std::min<hsize_t>(chunkRows, total - sel[k]), columns
+            };
+            buffer.resize(extent[0]*columns);
+            Handle mem(H5Screate_simple(wantRank, extent, nullptr), H5Sclose);
+            if
+            (
+                !mem.valid()
+             || H5Sselect_hyperslab(space, H5S_SELECT_SET, start, nullptr, extent, nullptr) < 0
+             || H5Dread(set, h5type<T>(), mem, space, H5P_DEFAULT, buffer.data()) < 0
+            )
+            {
+                ctx.fail(where, "read failed (corrupt data)");
+            }
+            const hsize_t end = start[0] + extent[0];
+            for (; k < sel.size() && sel[k] < end; ++k)
+            {
+                std::copy_n
+                (
+                    buffer.begin() + std::ptrdiff_t((sel[k] - start[0])*columns),
+                    columns, v.begin() + std::ptrdiff_t(k*columns)
+                );
+            }
         }
         return v;
     }
@@ -361,6 +496,8 @@ struct StateView
     //- The ranks of a decomposed world that write the file together (0:
     //  one World writes it, its rows in its own order)
     int ranks = 0;
+    //- A decomposed world's part: its layout (written as /decomposition)
+    const WorldStatePart* part = nullptr;
     Slab replicated, particleRows, pairRows, bondRows, faceRows,
         elementRows, wallPairRows;
 
@@ -390,7 +527,7 @@ struct StateView
         walls(&part.state.walls),
         rebuildWallPoints(&part.state.rebuildWallPoints),
         symmetryPlanes(&part.state.symmetryPlanes),
-        breaks(&part.state.breaks), ranks(nRanks)
+        breaks(&part.state.breaks), ranks(nRanks), part(&part)
     {
         const BondParameters& b = part.state.bond;
         const bool flat = b.model == BondParameters::Model::flatJoint;
@@ -597,6 +734,28 @@ void writeTables(const Context& ctx, hid_t file, const StateView& v)
         p.field("element", s, [](const BreakEvent& e) { return e.element; });
         p.field("last", s, [](const BreakEvent& e) { return e.last; });
     }
+    if (v.part)
+    {
+        // The writing world's layout: a restart on as many ranks over the
+        // same boxes reads each rank's rows back (readStatePart)
+        Handle g = makeGroup(ctx, file, "decomposition");
+        const Writer p{ctx, g, "/decomposition", v.replicated};
+        const WorldStatePart& q = *v.part;
+        const Decomposition& d = q.decomposition;
+        p.attr("shell", q.shell);
+        p.put("cells", std::vector<std::int32_t>(d.cells.begin(), d.cells.end()));
+        p.put("lo", std::vector<Vec3>{d.lo});
+        p.put("hi", std::vector<Vec3>{d.hi});
+        p.put("cutsX", d.cuts[0]);
+        p.put("cutsY", d.cuts[1]);
+        p.put("cutsZ", d.cuts[2]);
+        p.put("particles", q.rankParticles);
+        p.put("pairs", q.rankPairs);
+        p.put("bonds", q.rankBonds);
+        p.put("wallPairs", q.rankWallPairs);
+        p.put("densityScaled", q.rankDensityScaled);
+        p.put("maxDisplacement2", q.rankMaxDisplacement2);
+    }
 }
 
 //- A decomposed world's file, written by every rank together with
@@ -755,47 +914,34 @@ void writeState(const World& w, const std::string& path)
 }
 
 
-void readState(World& w, const std::string& path)
+namespace
 {
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-    const Context ctx{path};
-    if (::access(path.c_str(), R_OK) != 0)
-    {
-        ctx.fail(path, "no such file (or not readable)");
-    }
-    if (H5Fis_hdf5(path.c_str()) <= 0)
-    {
-        ctx.fail(path, "not an HDF5 file (corrupt or truncated)");
-    }
-    Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-    if (!file.valid())
-    {
-        ctx.fail(path, "cannot open (corrupt or truncated HDF5 file)");
-    }
+
+//- The rows of each table that one rank reads of a file that the ranks
+//  of a decomposed world wrote together: its own
+struct Window
+{
+    std::uint64_t first = 0;
+    std::uint64_t count = std::uint64_t(-1);
+    const std::vector<std::uint64_t>* rows = nullptr;   //!< or these
+};
+struct Windows
+{
+    Window particles, pairs, bonds, faces, elements, wallPairs;
+    std::uint64_t particleRows = 0, bondRows = 0;   //!< the whole tables'
+};
+
+//- Every table of the file into a state (win: only those rows of the
+//  per-rank tables, whose indices stay the file's rows; null: all)
+WorldState readTables
+(
+    const Context& ctx, hid_t file, int version, const Windows* win
+)
+{
     const Reader root{ctx, file, ""};
-    if (root.attr<std::int32_t>("format") != 0x44454d53)
-    {
-        ctx.fail("@format", "not a bpmFoam DEM state");
-    }
-    const int version = root.attr<std::int32_t>("version");
-    if (version < oldestStateFileVersion || version > stateFileVersion)
-    {
-        ctx.fail("@version", "layout version " + std::to_string(version)
-          + ", this build reads " + std::to_string(oldestStateFileVersion)
-          + " to " + std::to_string(stateFileVersion));
-    }
-
-    // Written by the ranks of a decomposed world together: each rank's
-    // rows in turn
-    const int ranks =
-        version >= 5 ? root.attr<std::int32_t>("decomposedRanks") : 0;
-    if (ranks < 0)
-    {
-        ctx.fail("@decomposedRanks", "must be 0 or more, found " + std::to_string(ranks));
-    }
-
-    // Read everything into a state first: a failure leaves w unchanged
     WorldState n;
+    const Window all;
+    const auto rows = [&](Window Windows::*w) { return win ? win->*w : all; };
 
     {
         Handle g = openGroup(ctx, file, "parameters");
@@ -865,7 +1011,8 @@ void readState(World& w, const std::string& path)
 
     {
         Handle g = openGroup(ctx, file, "particles");
-        const Reader p{ctx, g, "/particles"};
+        const Window wp = rows(&Windows::particles);
+        const Reader p{ctx, g, "/particles", wp.first, wp.count, wp.rows};
         // The first array (id) sets the count the others must have
         Particles& P = n.particles;
         std::size_t np = std::size_t(-1);
@@ -877,13 +1024,15 @@ void readState(World& w, const std::string& path)
                 np = a.size();
             }
         );
-        n.rebuildPositions = p.vec("x0");
+        // Empty in a state whose lists are not built (valid 0)
+        n.rebuildPositions = p.rows("x0") == 0 ? std::vector<Vec3>{} : p.vec("x0");
         if (n.counters.valid && n.rebuildPositions.size() != np)
         {
             ctx.fail("/particles/x0", "expected one row per particle");
         }
     }
-    const auto np = std::int64_t(n.particles.size());
+    const auto np = win ? std::int64_t(win->particleRows) : std::int64_t(n.particles.size());
+    std::int64_t nBondRows = 0;
     auto checkIndex = [&](const char* where, std::int64_t k, std::int64_t limit)
     {
         if (k < 0 || k >= limit)
@@ -893,7 +1042,8 @@ void readState(World& w, const std::string& path)
     };
     {
         Handle g = openGroup(ctx, file, "bonds");
-        const Reader p{ctx, g, "/bonds"};
+        const Window wb = rows(&Windows::bonds);
+        const Reader p{ctx, g, "/bonds", wb.first, wb.count, wb.rows};
         const auto i = p.get<std::int32_t>("i");
         const std::size_t nb = i.size();
         const auto j = p.get<std::int32_t>("j", nb);
@@ -913,6 +1063,7 @@ void readState(World& w, const std::string& path)
         const auto cohesion = p.get<double>("cohesion", nb);
         const auto tanPhi = p.get<double>("tanPhi", nb);
         n.bonds.resize(nb);
+        nBondRows = win ? std::int64_t(win->bondRows) : std::int64_t(nb);
         for (std::size_t k = 0; k < nb; ++k)
         {
             checkIndex("/bonds/i", i[k], np);
@@ -928,7 +1079,8 @@ void readState(World& w, const std::string& path)
     if (version >= 4)
     {
         Handle g = openGroup(ctx, file, "faces");
-        const Reader p{ctx, g, "/faces"};
+        const Window wf = rows(&Windows::faces);
+        const Reader p{ctx, g, "/faces", wf.first, wf.count, wf.rows};
         const auto t1 = p.vec("t1");
         const std::size_t nf = t1.size();
         const auto radius = p.get<double>("radius", nf);
@@ -949,7 +1101,8 @@ void readState(World& w, const std::string& path)
             };
         }
         Handle ge = openGroup(ctx, file, "faceElements");
-        const Reader q{ctx, ge, "/faceElements"};
+        const Window we = rows(&Windows::elements);
+        const Reader q{ctx, ge, "/faceElements", we.first, we.count, we.rows};
         const auto fs = q.vec("fs");
         const std::size_t ne = fs.size();
         const auto gap = q.get<double>("gap", ne);
@@ -966,7 +1119,8 @@ void readState(World& w, const std::string& path)
     }
     {
         Handle g = openGroup(ctx, file, "pairs");
-        const Reader p{ctx, g, "/pairs"};
+        const Window wq = rows(&Windows::pairs);
+        const Reader p{ctx, g, "/pairs", wq.first, wq.count, wq.rows};
         const auto i = p.get<std::int32_t>("i");
         const std::size_t nc = i.size();
         const auto j = p.get<std::int32_t>("j", nc);
@@ -980,7 +1134,7 @@ void readState(World& w, const std::string& path)
             checkIndex("/pairs/j", j[k], np);
             if (bond[k] >= 0)
             {
-                checkIndex("/pairs/bond", bond[k], std::int64_t(n.bonds.size()));
+                checkIndex("/pairs/bond", bond[k], nBondRows);
             }
             n.pairs[k] = Pair{i[k], j[k], bond[k], 0, fs[k]};
         }
@@ -1039,7 +1193,8 @@ void readState(World& w, const std::string& path)
     }
     {
         Handle g = openGroup(ctx, file, "wallPairs");
-        const Reader p{ctx, g, "/wallPairs"};
+        const Window ww = rows(&Windows::wallPairs);
+        const Reader p{ctx, g, "/wallPairs", ww.first, ww.count, ww.rows};
         const auto pi = p.get<std::int32_t>("particle");
         const std::size_t nc = pi.size();
         const auto wi = p.get<std::int32_t>("wall", nc);
@@ -1089,6 +1244,92 @@ void readState(World& w, const std::string& path)
         }
     }
 
+    return n;
+}
+
+
+//- The state file at ctx.file opened for reading, its layout version
+//  and decomposedRanks checked
+Handle openState(const Context& ctx, int& version, int& ranks)
+{
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+    const std::string& path = ctx.file;
+    if (::access(path.c_str(), R_OK) != 0)
+    {
+        ctx.fail(path, "no such file (or not readable)");
+    }
+    if (H5Fis_hdf5(path.c_str()) <= 0)
+    {
+        ctx.fail(path, "not an HDF5 file (corrupt or truncated)");
+    }
+    hid_t id = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (id < 0)
+    {
+        ctx.fail(path, "cannot open (corrupt or truncated HDF5 file)");
+    }
+    try
+    {
+        const Reader root{ctx, id, ""};
+        if (root.attr<std::int32_t>("format") != 0x44454d53)
+        {
+            ctx.fail("@format", "not a bpmFoam DEM state");
+        }
+        version = root.attr<std::int32_t>("version");
+        if (version < oldestStateFileVersion || version > stateFileVersion)
+        {
+            ctx.fail("@version", "layout version " + std::to_string(version)
+              + ", this build reads " + std::to_string(oldestStateFileVersion)
+              + " to " + std::to_string(stateFileVersion));
+        }
+        // Written by the ranks of a decomposed world together: each
+        // rank's rows in turn
+        ranks = version >= 5 ? root.attr<std::int32_t>("decomposedRanks") : 0;
+        if (ranks < 0)
+        {
+            ctx.fail("@decomposedRanks", "must be 0 or more, found " + std::to_string(ranks));
+        }
+    }
+    catch (...)
+    {
+        H5Fclose(id);
+        throw;
+    }
+    return Handle(id, H5Fclose);
+}
+
+
+//- Flat-joint elements per bond row of the file (0: parallel bonds)
+std::uint64_t elementsPerBond(const Context& ctx, hid_t file, int version)
+{
+    if (version < 4)
+    {
+        return 0;
+    }
+    Handle g = openGroup(ctx, file, "parameters");
+    const Reader q{ctx, g, "/parameters"};
+    if (q.attr<std::int32_t>("bondModel") != int(BondParameters::Model::flatJoint))
+    {
+        return 0;
+    }
+    return std::uint64_t
+    (
+        q.attr<std::int32_t>("flatJointRadialElements")
+       *q.attr<std::int32_t>("flatJointAngularElements")
+    );
+}
+
+} // namespace
+
+
+void readState(World& w, const std::string& path)
+{
+    const Context ctx{path};
+    int version = 0, ranks = 0;
+    const Handle file = openState(ctx, version, ranks);
+
+    // Read everything into a state first: a failure leaves w unchanged
+    WorldState n = readTables(ctx, file, version, nullptr);
+
     try
     {
         if (ranks > 0)
@@ -1102,6 +1343,394 @@ void readState(World& w, const std::string& path)
     {
         ctx.fail("/", e.what());
     }
+}
+
+bool readStatePart
+(
+    World& w,
+    const std::string& path,
+    std::shared_ptr<Communicator> comm,
+    const Decomposition& d
+)
+{
+    if (!comm)
+    {
+        throw std::invalid_argument("dem::io::readStatePart: no communicator");
+    }
+    const Context ctx{path};
+    const int me = comm->rank();
+    // Every rank reads the same layout and so gives the same answer; any
+    // rank's error is every rank's
+    std::string error;
+    bool same = false;
+    WorldStatePart part;
+    try
+    {
+        int version = 0, ranks = 0;
+        const Handle file = openState(ctx, version, ranks);
+        if
+        (
+            version >= 6 && ranks == comm->size()
+         && H5Lexists(file, "decomposition", H5P_DEFAULT) > 0
+        )
+        {
+            Handle g = openGroup(ctx, file, "decomposition");
+            const Reader p{ctx, g, "/decomposition"};
+            const auto cells = p.get<std::int32_t>("cells", 3);
+            Decomposition f;
+            f.cells = {cells[0], cells[1], cells[2]};
+            f.lo = p.vec("lo", 1)[0];
+            f.hi = p.vec("hi", 1)[0];
+            f.cuts[0] = p.get<double>("cutsX");
+            f.cuts[1] = p.get<double>("cutsY");
+            f.cuts[2] = p.get<double>("cutsZ");
+            const auto sameVec = [](const Vec3& a, const Vec3& b)
+            {
+                return a.x == b.x && a.y == b.y && a.z == b.z;
+            };
+            same = f.cells == d.cells && sameVec(f.lo, d.lo)
+                && sameVec(f.hi, d.hi) && f.cuts == d.cuts;
+            if (same)
+            {
+                const auto nr = std::size_t(ranks);
+                part.decomposition = f;
+                part.shell = p.d("shell");
+                part.rankParticles = p.get<std::uint64_t>("particles", nr);
+                part.rankPairs = p.get<std::uint64_t>("pairs", nr);
+                part.rankBonds = p.get<std::uint64_t>("bonds", nr);
+                part.rankWallPairs = p.get<std::uint64_t>("wallPairs", nr);
+                part.rankDensityScaled = p.get<std::uint64_t>("densityScaled", nr);
+                part.rankMaxDisplacement2 = p.get<double>("maxDisplacement2", nr);
+                for (int r = 0; r < ranks; ++r)
+                {
+                    const auto k = std::size_t(r);
+                    if (r < me)
+                    {
+                        part.firstParticle += part.rankParticles[k];
+                        part.firstPair += part.rankPairs[k];
+                        part.firstBond += part.rankBonds[k];
+                        part.firstWallPair += part.rankWallPairs[k];
+                    }
+                    part.rowsParticles += part.rankParticles[k];
+                    part.rowsPairs += part.rankPairs[k];
+                    part.rowsBonds += part.rankBonds[k];
+                    part.rowsWallPairs += part.rankWallPairs[k];
+                }
+                const std::uint64_t ne = elementsPerBond(ctx, file, version);
+                const auto k = std::size_t(me);
+                Windows win;
+                win.particles = Window{part.firstParticle, part.rankParticles[k]};
+                win.pairs = Window{part.firstPair, part.rankPairs[k]};
+                win.bonds = Window{part.firstBond, part.rankBonds[k]};
+                win.faces = ne ? win.bonds : Window{0, 0};
+                win.elements = Window{part.firstBond*ne, part.rankBonds[k]*ne};
+                win.wallPairs = Window{part.firstWallPair, part.rankWallPairs[k]};
+                win.particleRows = part.rowsParticles;
+                win.bondRows = part.rowsBonds;
+                part.state = readTables(ctx, file, version, &win);
+            }
+        }
+    }
+    catch (const StateFileError& e)
+    {
+        error = e.what();
+    }
+    double flags[2] = {error.empty() ? 0.0 : 1.0, same ? 0.0 : 1.0};
+    comm->max(flags, 2);
+    if (flags[0] > 0)
+    {
+        throw StateFileError
+        (
+            error.empty()
+          ? "DEM state file " + path + ": another rank could not read its part"
+          : error
+        );
+    }
+    if (flags[1] > 0)
+    {
+        return false;
+    }
+    try
+    {
+        w.restorePart(std::move(comm), std::move(part));
+    }
+    catch (const std::invalid_argument& e)
+    {
+        ctx.fail("/", e.what());
+    }
+    return true;
+}
+
+bool readStateDecomposed
+(
+    World& w,
+    const std::string& path,
+    std::shared_ptr<Communicator> comm,
+    const Decomposition& d,
+    double extraShell
+)
+{
+    if (!comm)
+    {
+        throw std::invalid_argument("dem::io::readStateDecomposed: no communicator");
+    }
+    if (readStatePart(w, path, comm, d))
+    {
+        return true;
+    }
+    const Context ctx{path};
+    const int me = comm->rank();
+    std::string error;
+    std::unique_ptr<World> made;
+    double shell = 0.0;
+    try
+    {
+        int version = 0, ranks = 0;
+        const Handle file = openState(ctx, version, ranks);
+        constexpr std::uint64_t chunk = Reader::chunkRows;
+
+        // 1. This rank's own particles (the box holding each centre, as
+        //    World::decompose assigns them; bit 2 of needed) and the
+        //    radius range
+        Handle gp = openGroup(ctx, file, "particles");
+        const std::uint64_t nRows = Reader{ctx, gp, "/particles"}.rows("id");
+        std::vector<std::uint8_t> needed(nRows, 0);
+        double rMin = std::numeric_limits<double>::max(), rMax = 0.0;
+        for (std::uint64_t c = 0; c < nRows; c += chunk)
+        {
+            const std::uint64_t n = std::min(chunk, nRows - c);
+            const Reader p{ctx, gp, "/particles", c, n};
+            const std::vector<Vec3> x = p.vec("x");
+            const std::vector<double> r = p.get<double>("radius");
+            for (std::uint64_t k = 0; k < n; ++k)
+            {
+                needed[c + k] = d.owner(x[k]) == me ? 2 : 0;
+                rMin = std::min(rMin, r[k]);
+                rMax = std::max(rMax, r[k]);
+            }
+        }
+        if (nRows == 0)
+        {
+            rMin = rMax = 1.0;      // as World::defaultGhostShell
+        }
+        const auto own = [&](std::int64_t row, const std::string& where)
+        {
+            if (row < 0 || std::uint64_t(row) >= nRows)
+            {
+                ctx.fail(where, "index " + std::to_string(row) + " out of range");
+            }
+            return (needed[std::size_t(row)] & 2) != 0;
+        };
+
+        // 2. The rows of the lists that touch an own particle, and the
+        //    particles at their other ends (bit 1)
+        const auto touching = [&]
+        (
+            const char* group, const char* a, const char* b,
+            std::vector<std::uint64_t>& rows
+        )
+        {
+            Handle g = openGroup(ctx, file, group);
+            const std::string where = std::string("/") + group;
+            const std::string whereA = where + "/" + a;
+            const std::string whereB = b ? where + "/" + b : std::string();
+            const std::uint64_t n = Reader{ctx, g, where}.rows(a);
+            for (std::uint64_t c = 0; c < n; c += chunk)
+            {
+                const std::uint64_t m = std::min(chunk, n - c);
+                const Reader p{ctx, g, where, c, m};
+                const std::vector<std::int32_t> i = p.get<std::int32_t>(a);
+                const std::vector<std::int32_t> j =
+                    b ? p.get<std::int32_t>(b, m) : std::vector<std::int32_t>();
+                for (std::uint64_t k = 0; k < m; ++k)
+                {
+                    const bool ownI = own(i[k], whereA);
+                    const bool ownJ = b && own(j[k], whereB);
+                    if (ownI || ownJ)
+                    {
+                        rows.push_back(c + k);
+                        needed[std::size_t(i[k])] |= 1;
+                        if (b)
+                        {
+                            needed[std::size_t(j[k])] |= 1;
+                        }
+                    }
+                }
+            }
+            return n;
+        };
+        std::vector<std::uint64_t> pairRows, bondRows, wallPairRows;
+        touching("pairs", "i", "j", pairRows);
+        const std::uint64_t nBondRows = touching("bonds", "i", "j", bondRows);
+        touching("wallPairs", "particle", nullptr, wallPairRows);
+
+        // 3. Those rows of every table
+        std::vector<std::uint64_t> particleRows;
+        for (std::uint64_t k = 0; k < nRows; ++k)
+        {
+            if (needed[std::size_t(k)])
+            {
+                particleRows.push_back(k);
+            }
+        }
+        std::vector<std::uint8_t>().swap(needed);
+        const std::uint64_t ne = elementsPerBond(ctx, file, version);
+        std::vector<std::uint64_t> elementRows;
+        elementRows.reserve(bondRows.size()*ne);
+        for (const std::uint64_t b : bondRows)
+        {
+            for (std::uint64_t e = 0; e < ne; ++e)
+            {
+                elementRows.push_back(b*ne + e);
+            }
+        }
+        const std::vector<std::uint64_t> none;
+        Windows win;
+        win.particles.rows = &particleRows;
+        win.pairs.rows = &pairRows;
+        win.bonds.rows = &bondRows;
+        win.faces.rows = ne ? &bondRows : &none;
+        win.elements.rows = &elementRows;
+        win.wallPairs.rows = &wallPairRows;
+        win.particleRows = nRows;
+        win.bondRows = nBondRows;
+        WorldState s = readTables(ctx, file, version, &win);
+
+        // 4. Indices into the rows read (in file order, so every list keeps
+        //    its order, as the whole world's would)
+        const auto index = [&](const std::vector<std::uint64_t>& rows, std::int64_t row, const char* what)
+        {
+            const auto it = std::lower_bound(rows.begin(), rows.end(), std::uint64_t(row));
+            if (it == rows.end() || *it != std::uint64_t(row))
+            {
+                ctx.fail(what, "row " + std::to_string(row) + " not read");
+            }
+            return std::int32_t(it - rows.begin());
+        };
+        for (Pair& c : s.pairs)
+        {
+            c.i = index(particleRows, c.i, "/pairs/i");
+            c.j = index(particleRows, c.j, "/pairs/j");
+            if (c.bond >= 0)
+            {
+                c.bond = index(bondRows, c.bond, "/pairs/bond");
+            }
+        }
+        std::size_t nIntact = 0;
+        for (models::Bond& b : s.bonds)
+        {
+            b.i = index(particleRows, b.i, "/bonds/i");
+            b.j = index(particleRows, b.j, "/bonds/j");
+            nIntact += b.alive ? 1 : 0;
+        }
+        for (WallPair& c : s.wallPairs)
+        {
+            c.p = index(particleRows, c.p, "/wallPairs/particle");
+        }
+        s.counters.nBonds = nIntact;
+        shell = World::defaultGhostShell(rMin, rMax, s.integration, s.bond) + extraShell;
+        try
+        {
+            if (ranks > 0)
+            {
+                s = World::inIdOrder(std::move(s));
+            }
+            made = std::make_unique<World>(s.contact, s.bond, s.integration);
+            made->restore(std::move(s));
+        }
+        catch (const std::invalid_argument& e)
+        {
+            ctx.fail("/", e.what());
+        }
+    }
+    catch (const StateFileError& e)
+    {
+        error = e.what();
+    }
+    double bad = error.empty() ? 0.0 : 1.0;
+    comm->max(&bad, 1);
+    if (bad > 0)
+    {
+        throw StateFileError
+        (
+            error.empty()
+          ? "DEM state file " + path + ": another rank could not read its part"
+          : error
+        );
+    }
+    made->decompose(std::move(comm), d, shell);
+    w = std::move(*made);
+    return false;
+}
+
+Decomposition fileDecomposition
+(
+    const std::string& path,
+    const std::array<int, 3>& cells,
+    bool balanced
+)
+{
+    const Context ctx{path};
+    int version = 0, ranks = 0;
+    const Handle file = openState(ctx, version, ranks);
+    Handle gp = openGroup(ctx, file, "particles");
+    const std::uint64_t n = Reader{ctx, gp, "/particles"}.rows("id");
+    constexpr std::uint64_t chunk = Reader::chunkRows;
+    // As World::decompose(comm, cells, shell, balanced) on the whole state:
+    // the centres' box widened by the largest radius, and the planes at
+    // the centres' quantiles (Decomposition::balancedCuts), one axis at a
+    // time
+    Decomposition d;
+    d.cells = cells;
+    const bool cut = balanced && cells[0] > 0 && cells[1] > 0 && cells[2] > 0;
+    std::array<std::vector<double>, 3> along;
+    double rMax = 0.0;
+    for (int a = 0; a < (cut ? 3 : 1); ++a)
+    {
+        std::vector<double> xa;
+        if (cut)
+        {
+            xa.reserve(std::size_t(n));
+        }
+        for (std::uint64_t c = 0; c < n; c += chunk)
+        {
+            const std::uint64_t m = std::min(chunk, n - c);
+            const Reader p{ctx, gp, "/particles", c, m};
+            const std::vector<Vec3> x = p.vec("x");
+            if (a == 0)
+            {
+                const std::vector<double> r = p.get<double>("radius");
+                for (std::uint64_t k = 0; k < m; ++k)
+                {
+                    if (c == 0 && k == 0)
+                    {
+                        d.lo = d.hi = x[0];
+                        rMax = r[0];
+                    }
+                    d.lo = Vec3{std::min(d.lo.x, x[k].x), std::min(d.lo.y, x[k].y), std::min(d.lo.z, x[k].z)};
+                    d.hi = Vec3{std::max(d.hi.x, x[k].x), std::max(d.hi.y, x[k].y), std::max(d.hi.z, x[k].z)};
+                    rMax = std::max(rMax, r[k]);
+                }
+            }
+            if (cut)
+            {
+                for (const Vec3& y : x)
+                {
+                    xa.push_back(y[a]);
+                }
+            }
+        }
+        if (cut)
+        {
+            d.cuts[std::size_t(a)] = Decomposition::balancedCuts(std::move(xa), cells[a]);
+        }
+    }
+    if (n)
+    {
+        d.lo -= Vec3{rMax, rMax, rMax};
+        d.hi += Vec3{rMax, rMax, rMax};
+    }
+    return d;
 }
 
 } // namespace io
