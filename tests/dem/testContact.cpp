@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <cfenv>
 #include <cmath>
 #include <cstdio>
 
@@ -231,4 +232,136 @@ TEST_CASE("rolling resistance: Mr = kr theta up to mu_r Rbar Fn, then holds",
             CHECK(maxErr == 0.0);   // mu_r = 0: free rolling, as before
         }
     }
+}
+
+
+TEST_CASE("copies of a pair anywhere in the pair list end alike: each has "
+          "its own distance and history", "[unit][contact]")
+{
+    // 150 separate pairs in 5 configurations (touching, overlapping or
+    // bonded, moving and spinning), pair k in configuration k % 5, 10 mm
+    // from the next, so that copies of a configuration sit all along the
+    // pair list (and across any blocking of it a pair loop may do); a
+    // pair given another's distance, shear history or bond would end
+    // apart from the other copies of its configuration. Copies differ
+    // only by where they are (the round-off of the positions, ~1e-16 m at
+    // 1.5 m from the origin): measured after 300 steps within 4e-14 m of
+    // each other; the bound is 1e-11 m, against a relative motion of
+    // 2e-5-2e-4 m over the run (a loop that gave each pair the next one's
+    // distance ends 1e-4 m apart)
+    const double R = 1e-3, rho = 2600;
+    ContactParameters cp;
+    cp.modulus = 1e8;
+    cp.stiffnessRatio = 2.5;
+    cp.friction = 0.3;
+    BondParameters bp;
+    bp.modulus = 1e8;
+    bp.stiffnessRatio = 2.5;
+    bp.tensileStrength = 1e9;
+    bp.cohesion = 1e9;
+    bp.gapTolerance = 0.02e-3;
+    IntegrationParameters ip;
+    ip.damping = 0.0;
+    ip.timeStep = 2e-7;
+    const int nPairs = 150, nConfigurations = 5;
+    const auto addPair = [&](World& w, int k)
+    {
+        // Separations from 0.01 mm apart to 0.03 mm overlap
+        const int m = k % nConfigurations;
+        const double s = 2*R + 0.01e-3 - 0.01e-3*m;
+        const Vec3 c{0.01*k, 0, 0};
+        const double u = 0.05*m - 0.1;
+        const Vec3 axis{std::cos(0.7*m), std::sin(0.7*m), 0.2};
+        w.addParticle(c, R, rho, {0, 0, 0});
+        const std::int32_t b = w.addParticle
+        (
+            c + s*(1.0/norm(axis))*axis, R, rho, u*Vec3{1, -0.5, 0.25}
+        );
+        w.setSpin(b, {20.0*m, -10.0*m, 5.0});
+    };
+    for (const bool bond : {false, true})
+    {
+        World w(cp, bp, ip);
+        for (int k = 0; k < nPairs; ++k)
+        {
+            addPair(w, k);
+        }
+        if (bond)
+        {
+            w.bondContacts();
+        }
+        for (int s = 0; s < 300; ++s)
+        {
+            w.step();
+        }
+        // Each pair's B relative to A, and both spins, by id (2k, 2k + 1)
+        const Particles& P = w.particles();
+        std::vector<std::size_t> at(P.size());
+        for (std::size_t i = 0; i < P.size(); ++i)
+        {
+            at[P.id[i]] = i;
+        }
+        double dMax = 0.0, wMax = 0.0, motion = 0.0;
+        for (int k = nConfigurations; k < nPairs; ++k)
+        {
+            const int k0 = k % nConfigurations;
+            const std::size_t a = at[2*k], b = at[2*k + 1];
+            const std::size_t a0 = at[2*k0], b0 = at[2*k0 + 1];
+            const Vec3 d = P.x[b] - P.x[a], d0 = P.x[b0] - P.x[a0];
+            dMax = std::max(dMax, norm(d - d0));
+            wMax = std::max
+            (
+                wMax, std::max(norm(P.w[a] - P.w[a0]), norm(P.w[b] - P.w[b0]))
+            );
+            motion = std::max(motion, norm(P.x[a] - Vec3{0.01*k, 0, 0}));
+        }
+        std::printf("pair copies (%s): %zu pairs in the list, %zu bonds;"
+            " largest difference within a configuration %.3g m (motion %.3g"
+            " m), spin %.3g rad/s\n", bond ? "bonded" : "contacts",
+            w.pairs().size(), w.nBonds(), dMax, motion, wMax);
+        REQUIRE(w.pairs().size() >= std::size_t(nPairs));
+        CHECK(w.nBonds() == (bond ? std::size_t(nPairs) : 0u));
+        CHECK(motion > 1e-6);
+        CHECK(dMax < 1e-11);
+        CHECK(wMax < 1e-6);
+    }
+}
+
+
+TEST_CASE("coincident centres: no force between them and no floating-point "
+          "trap", "[unit][contact]")
+{
+    // Two spheres at one point have no normal: the pair loop skips them,
+    // so a run with division by zero and invalid operations trapped (as
+    // OpenFOAM's FOAM_SIGFPE does) steps on; a third sphere touching them
+    // is pushed as by two
+    ContactParameters cp;
+    cp.modulus = 1e8;
+    cp.friction = 0.5;
+    IntegrationParameters ip;
+    ip.damping = 0.0;
+    ip.timeStep = 1e-7;
+    World w(cp, BondParameters{}, ip);
+    const double R = 1e-3;
+    w.addParticle({0, 0, 0}, R, 2600);
+    w.addParticle({0, 0, 0}, R, 2600);
+    w.addParticle({2*R - 1e-5, 0, 0}, R, 2600);
+    const int before = fegetexcept();
+    feenableexcept(FE_DIVBYZERO | FE_INVALID);
+    for (int s = 0; s < 10; ++s)
+    {
+        w.step();
+    }
+    fedisableexcept(FE_ALL_EXCEPT);
+    feenableexcept(before);
+    const Particles& P = w.particles();
+    double fx[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        fx[P.id[i]] = P.f[i].x;
+    }
+    // Each of the pair at the origin feels the third sphere alone
+    CHECK(fx[0] < 0.0);
+    CHECK(fx[0] == fx[1]);
+    CHECK(fx[2] == Approx(-2.0*fx[0]).epsilon(1e-12));
 }
