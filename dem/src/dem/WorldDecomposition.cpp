@@ -256,9 +256,7 @@ bool World::anyRank(bool flag) const
         return flag;
     }
     const Stopwatch clock(stats_.communicationSeconds);
-    double v = flag ? 1.0 : 0.0;
-    comm_->max(&v, 1);
-    return v > 0.0;
+    return comm_->any(flag);
 }
 
 
@@ -1332,9 +1330,7 @@ void World::restorePart(std::shared_ptr<Communicator> comm, WorldStatePart&& par
     std::string error;
     const auto agree = [&](const char* stage)
     {
-        double bad = error.empty() ? 0.0 : 1.0;
-        comm->max(&bad, 1);
-        if (bad > 0)
+        if (comm->any(!error.empty()))
         {
             throw std::invalid_argument
             (

@@ -209,18 +209,23 @@ Handle makeGroup(const Context& ctx, hid_t parent, const char* name)
 
 // ---- reading ----------------------------------------------------------------
 
+//- The rows of a table read: [first, first + count) (a chunk, or the part
+//  one rank of a decomposed world wrote); all (count: npos) otherwise; or
+//  the rows listed (increasing), read in chunks: a rank's particles and
+//  the rows of the lists that touch them, of a file it reads in part
+struct Window
+{
+    std::uint64_t first = 0;
+    std::uint64_t count = std::uint64_t(-1);
+    const std::vector<std::uint64_t>* rows = nullptr;
+};
+
 struct Reader
 {
     const Context& ctx;
     hid_t group;
     std::string path;
-    //- The rows read: [first, first + count) of a table that one rank of
-    //  a decomposed world wrote its part of; all (count: npos) otherwise
-    std::uint64_t first = 0;
-    std::uint64_t count = std::uint64_t(-1);
-    //- Or these rows (increasing), read in chunks: a rank's particles and
-    //  the rows of the lists that touch them, of a file it reads in part
-    const std::vector<std::uint64_t>* selection = nullptr;
+    Window window{};    //!< the rows read (default: all)
 
     //- Rows in a chunk of a selection's read
     static constexpr hsize_t chunkRows = 65536;
@@ -271,12 +276,13 @@ struct Reader
         {
             ctx.fail(where, "expected " + std::to_string(width) + " columns");
         }
-        if (selection)
+        if (window.rows)
         {
             return selected<T>(where, set, space, wantRank, width, dims[0], expected);
         }
-        const bool window = count != std::uint64_t(-1);
-        if (window && dims[0] < first + count)
+        const std::uint64_t first = window.first, count = window.count;
+        const bool part = count != std::uint64_t(-1);
+        if (part && dims[0] < first + count)
         {
             ctx.fail
             (
@@ -284,7 +290,7 @@ struct Reader
               + " rows, found " + std::to_string(dims[0])
             );
         }
-        const hsize_t nRows = window ? hsize_t(count) : dims[0];
+        const hsize_t nRows = part ? hsize_t(count) : dims[0];
         if (expected != std::size_t(-1) && nRows != expected)
         {
             ctx.fail
@@ -300,9 +306,9 @@ struct Reader
             return v;
         }
         herr_t status = -1;
-        if (window)
+        if (part)
         {
-            // This rank's rows only
+            // Those rows only
             const hsize_t start[2] = {hsize_t(first), 0};
             const hsize_t extent[2] = {nRows, columns};
             Handle mem(H5Screate_simple(wantRank, extent, nullptr), H5Sclose);
@@ -336,7 +342,7 @@ struct Reader
         int width, hsize_t total, std::size_t expected
     ) const
     {
-        const std::vector<std::uint64_t>& sel = *selection;
+        const std::vector<std::uint64_t>& sel = *window.rows;
         if (expected != std::size_t(-1) && sel.size() != expected)
         {
             ctx.fail
@@ -919,12 +925,6 @@ namespace
 
 //- The rows of each table that one rank reads of a file that the ranks
 //  of a decomposed world wrote together: its own
-struct Window
-{
-    std::uint64_t first = 0;
-    std::uint64_t count = std::uint64_t(-1);
-    const std::vector<std::uint64_t>* rows = nullptr;   //!< or these
-};
 struct Windows
 {
     Window particles, pairs, bonds, faces, elements, wallPairs;
@@ -1012,7 +1012,7 @@ WorldState readTables
     {
         Handle g = openGroup(ctx, file, "particles");
         const Window wp = rows(&Windows::particles);
-        const Reader p{ctx, g, "/particles", wp.first, wp.count, wp.rows};
+        const Reader p{ctx, g, "/particles", wp};
         // The first array (id) sets the count the others must have
         Particles& P = n.particles;
         std::size_t np = std::size_t(-1);
@@ -1043,7 +1043,7 @@ WorldState readTables
     {
         Handle g = openGroup(ctx, file, "bonds");
         const Window wb = rows(&Windows::bonds);
-        const Reader p{ctx, g, "/bonds", wb.first, wb.count, wb.rows};
+        const Reader p{ctx, g, "/bonds", wb};
         const auto i = p.get<std::int32_t>("i");
         const std::size_t nb = i.size();
         const auto j = p.get<std::int32_t>("j", nb);
@@ -1080,7 +1080,7 @@ WorldState readTables
     {
         Handle g = openGroup(ctx, file, "faces");
         const Window wf = rows(&Windows::faces);
-        const Reader p{ctx, g, "/faces", wf.first, wf.count, wf.rows};
+        const Reader p{ctx, g, "/faces", wf};
         const auto t1 = p.vec("t1");
         const std::size_t nf = t1.size();
         const auto radius = p.get<double>("radius", nf);
@@ -1102,7 +1102,7 @@ WorldState readTables
         }
         Handle ge = openGroup(ctx, file, "faceElements");
         const Window we = rows(&Windows::elements);
-        const Reader q{ctx, ge, "/faceElements", we.first, we.count, we.rows};
+        const Reader q{ctx, ge, "/faceElements", we};
         const auto fs = q.vec("fs");
         const std::size_t ne = fs.size();
         const auto gap = q.get<double>("gap", ne);
@@ -1120,7 +1120,7 @@ WorldState readTables
     {
         Handle g = openGroup(ctx, file, "pairs");
         const Window wq = rows(&Windows::pairs);
-        const Reader p{ctx, g, "/pairs", wq.first, wq.count, wq.rows};
+        const Reader p{ctx, g, "/pairs", wq};
         const auto i = p.get<std::int32_t>("i");
         const std::size_t nc = i.size();
         const auto j = p.get<std::int32_t>("j", nc);
@@ -1194,7 +1194,7 @@ WorldState readTables
     {
         Handle g = openGroup(ctx, file, "wallPairs");
         const Window ww = rows(&Windows::wallPairs);
-        const Reader p{ctx, g, "/wallPairs", ww.first, ww.count, ww.rows};
+        const Reader p{ctx, g, "/wallPairs", ww};
         const auto pi = p.get<std::int32_t>("particle");
         const std::size_t nc = pi.size();
         const auto wi = p.get<std::int32_t>("wall", nc);
@@ -1295,6 +1295,25 @@ Handle openState(const Context& ctx, int& version, int& ranks)
         throw;
     }
     return Handle(id, H5Fclose);
+}
+
+
+//- Collective: a rank's read error (error; empty: none) stops every rank,
+//  each with its own message or the word that another rank failed
+void throwOnAnyRank
+(
+    Communicator& comm, const std::string& error, const std::string& path
+)
+{
+    if (comm.any(!error.empty()))
+    {
+        throw StateFileError
+        (
+            error.empty()
+          ? "DEM state file " + path + ": another rank could not read its part"
+          : error
+        );
+    }
 }
 
 
@@ -1435,18 +1454,8 @@ bool readStatePart
     {
         error = e.what();
     }
-    double flags[2] = {error.empty() ? 0.0 : 1.0, same ? 0.0 : 1.0};
-    comm->max(flags, 2);
-    if (flags[0] > 0)
-    {
-        throw StateFileError
-        (
-            error.empty()
-          ? "DEM state file " + path + ": another rank could not read its part"
-          : error
-        );
-    }
-    if (flags[1] > 0)
+    throwOnAnyRank(*comm, error, path);
+    if (comm->any(!same))
     {
         return false;
     }
@@ -1499,7 +1508,7 @@ bool readStateDecomposed
         for (std::uint64_t c = 0; c < nRows; c += chunk)
         {
             const std::uint64_t n = std::min(chunk, nRows - c);
-            const Reader p{ctx, gp, "/particles", c, n};
+            const Reader p{ctx, gp, "/particles", {c, n}};
             const std::vector<Vec3> x = p.vec("x");
             const std::vector<double> r = p.get<double>("radius");
             for (std::uint64_t k = 0; k < n; ++k)
@@ -1538,7 +1547,7 @@ bool readStateDecomposed
             for (std::uint64_t c = 0; c < n; c += chunk)
             {
                 const std::uint64_t m = std::min(chunk, n - c);
-                const Reader p{ctx, g, where, c, m};
+                const Reader p{ctx, g, where, {c, m}};
                 const std::vector<std::int32_t> i = p.get<std::int32_t>(a);
                 const std::vector<std::int32_t> j =
                     b ? p.get<std::int32_t>(b, m) : std::vector<std::int32_t>();
@@ -1647,17 +1656,7 @@ bool readStateDecomposed
     {
         error = e.what();
     }
-    double bad = error.empty() ? 0.0 : 1.0;
-    comm->max(&bad, 1);
-    if (bad > 0)
-    {
-        throw StateFileError
-        (
-            error.empty()
-          ? "DEM state file " + path + ": another rank could not read its part"
-          : error
-        );
-    }
+    throwOnAnyRank(*comm, error, path);
     made->decompose(std::move(comm), d, shell);
     w = std::move(*made);
     return false;
@@ -1695,7 +1694,7 @@ Decomposition fileDecomposition
         for (std::uint64_t c = 0; c < n; c += chunk)
         {
             const std::uint64_t m = std::min(chunk, n - c);
-            const Reader p{ctx, gp, "/particles", c, m};
+            const Reader p{ctx, gp, "/particles", {c, m}};
             const std::vector<Vec3> x = p.vec("x");
             if (a == 0)
             {

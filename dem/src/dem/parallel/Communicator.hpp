@@ -32,6 +32,14 @@ public:
     virtual void max(double* values, std::size_t n) = 0;
     virtual void sum(std::uint64_t* values, std::size_t n) = 0;
 
+    //- Is flag true on any rank?
+    bool any(bool flag)
+    {
+        double v = flag ? 1.0 : 0.0;
+        max(&v, 1);
+        return v > 0.0;
+    }
+
     //- send[r]: the bytes for rank r (size() buffers, empty ones too);
     //  recv[r] becomes the bytes rank r sent to this one
     virtual void exchange
