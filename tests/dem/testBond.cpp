@@ -210,3 +210,132 @@ TEST_CASE("bonded cantilever: tip deflection against Euler-Bernoulli",
     // The exact discrete answer, to the small-rotation geometry (delta/NL ~ 1e-3)
     CHECK(delta == Approx(deltaChain).epsilon(5e-4));
 }
+
+
+TEST_CASE("objective rotation: the series factor keeps |s| as the square "
+          "root did, and the squared failure check is Eq 8 and 9",
+          "[unit][bond]")
+{
+    // The vector lies in the old contact plane; the plane turns by delta
+    // about an axis in it and spins by spinDt about n. The exact answer, in
+    // long double: project, turn, rescale to |s|. Each of the two doubles'
+    // roundings is an ulp or two of |s| (2.2e-16): allow 8e-16, over the
+    // series' truncation (below 1e-18 up to turns of 1e-3, where x = 1e-6).
+    std::uint64_t state = 12345;
+    auto uniform = [&state]()
+    {
+        state = state*6364136223846793005ULL + 1442695040888963407ULL;
+        return double(state >> 11)*(1.0/9007199254740992.0);
+    };
+    double worst = 0.0, worstLength = 0.0;
+    for (const double delta : {0.0, 1e-9, 1e-7, 1e-5, 1e-3, 0.1})
+    {
+        for (const double spinDt : {0.0, 1e-9, 1e-6, 1e-3, 0.1})
+        {
+            for (int trial = 0; trial < 200; ++trial)
+            {
+                const double a = 2*pi*uniform(), b = pi*(uniform() - 0.5);
+                const Vec3 n0{std::cos(b)*std::cos(a), std::cos(b)*std::sin(a),
+                              std::sin(b)};
+                // An in-plane vector and a turn about another in-plane axis
+                Vec3 e1 = cross(n0, Vec3{0.3, -0.7, 0.2});
+                e1 *= 1.0/norm(e1);
+                const Vec3 e2 = cross(n0, e1);
+                const double c = 2*pi*uniform(), mag = 1e3*uniform() + 1e-3;
+                const Vec3 s0 = mag*(std::cos(c)*e1 + std::sin(c)*e2);
+                Vec3 n = std::cos(delta)*n0 + std::sin(delta)*e2;
+                n *= 1.0/norm(n);
+
+                Vec3 s = s0;
+                models::rotateWithContactPlane(s, n, spinDt);
+
+                long double p[3], s2 = 0, sn = 0, pn = 0;
+                const double sv[3] = {s0.x, s0.y, s0.z};
+                const double nv[3] = {n.x, n.y, n.z};
+                for (int k = 0; k < 3; ++k)
+                {
+                    s2 += (long double)sv[k]*sv[k];
+                    sn += (long double)sv[k]*nv[k];
+                }
+                for (int k = 0; k < 3; ++k) { p[k] = sv[k] - sn*nv[k]; }
+                const long double q[3] =
+                {
+                    p[0] + spinDt*(nv[1]*p[2] - nv[2]*p[1]),
+                    p[1] + spinDt*(nv[2]*p[0] - nv[0]*p[2]),
+                    p[2] + spinDt*(nv[0]*p[1] - nv[1]*p[0])
+                };
+                for (int k = 0; k < 3; ++k) { pn += q[k]*q[k]; }
+                const long double f = std::sqrt(s2/pn);
+                const double out[3] = {s.x, s.y, s.z};
+                for (int k = 0; k < 3; ++k)
+                {
+                    worst = std::max
+                    (
+                        worst,
+                        double(std::abs(out[k] - f*q[k])/std::sqrt(s2))
+                    );
+                }
+                worstLength = std::max
+                (
+                    worstLength, std::abs(norm(s)/norm(s0) - 1.0)
+                );
+            }
+        }
+    }
+    std::printf("rotation: worst component %.3g, worst length %.3g of |s|\n",
+        worst, worstLength);
+    CHECK(worst < 8e-16);
+    CHECK(worstLength < 8e-16);
+
+    // The failure check against Eq 8 and 9 written out, on bond states
+    // about their strengths: the same decision and mode wherever the
+    // stress is not within 1e-12 of the strength (the two orders of the
+    // arithmetic round differently only there)
+    int compared = 0, tensions = 0, shears = 0;
+    for (int trial = 0; trial < 20000; ++trial)
+    {
+        models::Bond b{};
+        models::initialiseBond(b, 1e-3, 0.5e-3 + 1e-3*uniform(), 1.0, 1e10,
+                               2.0);
+        b.sigmaC = 1e7*uniform();
+        b.cohesion = 2e7*uniform();
+        b.tanPhi = uniform();
+        const double beta = trial % 3 == 0 ? 0.0 : uniform();
+        const double scale = 1e7/b.invArea;
+        b.fn = scale*(2*uniform() - 1);
+        b.fs = scale*Vec3{uniform() - 0.5, 0.0, uniform() - 0.5};
+        b.ms = (scale*1e-3)*Vec3{uniform() - 0.5, 0.0, uniform() - 0.5};
+        b.mn = scale*1e-3*(uniform() - 0.5);
+        models::ContactKinematics k{};
+        k.n = {0, 1, 0};
+        // No motion: the check sees the state as set
+        const double sigma = models::bondTensileStress(b, beta);
+        const double tau = models::bondShearStress(b, beta);
+        const double tauC = b.cohesion + b.fn*b.invArea*b.tanPhi;
+        if
+        (
+            std::abs(sigma - b.sigmaC) < 1e-12*std::abs(b.sigmaC)
+         || std::abs(tau - tauC) < 1e-12*std::abs(tauC)
+        )
+        {
+            continue;
+        }
+        models::BreakMode mode;
+        const bool broke = models::updateBond(b, k, {0, 0, 0}, 0.0, beta, mode);
+        const bool tension = sigma >= b.sigmaC;
+        const bool shear = !tension && tau >= tauC;
+        ++compared;
+        REQUIRE(broke == (tension || shear));
+        if (broke)
+        {
+            REQUIRE((mode == models::BreakMode::tension) == tension);
+            tensions += tension;
+            shears += shear;
+        }
+    }
+    std::printf("failure check: %d states, %d tension, %d shear\n",
+        compared, tensions, shears);
+    CHECK(compared > 19000);
+    CHECK(tensions > 2000);
+    CHECK(shears > 1000);
+}

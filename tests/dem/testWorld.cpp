@@ -3,6 +3,7 @@
 #include "dem/procedures/Packing.hpp"
 #include "dem/World.hpp"
 #include "dem/analysis/Escape.hpp"
+#include "dem/kernels/PairForces.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -529,4 +530,70 @@ TEST_CASE("named mutators: each changes what it names and no more",
     world.run(2);
     CHECK(world.stepCount() == 17);
     CHECK_THROWS_AS(world.wall(0), std::out_of_range);
+}
+
+
+TEST_CASE("the pair loop's AVX2 code gives the generic code's results bit "
+          "for bit", "[unit][determinism]")
+{
+    // A servo-confined bonded box whose bonds break (weak strengths) through
+    // both compilations of the pair loop: no fused multiply-add and no
+    // reassociation, so the same operations round alike
+    const kernels::PairLoopCode initial = kernels::pairLoopCode();
+    const Packing packing = smallBox(12);
+    auto runWith = [&packing](kernels::PairLoopCode code)
+    {
+        REQUIRE(kernels::setPairLoopCode(code));
+        ContactParameters cp;
+        cp.modulus = 1e8;
+        cp.stiffnessRatio = 2.5;
+        cp.friction = 0.5;
+        BondParameters bp;
+        bp.modulus = 1e8;
+        bp.stiffnessRatio = 2.5;
+        bp.tensileStrength = 3e5;
+        bp.tensileStrengthStd = 1e5;
+        bp.cohesion = 3e5;
+        bp.cohesionStd = 1e5;
+        bp.gapTolerance = 0.05e-3;
+        World world(cp, bp, IntegrationParameters{}, 12);
+        addPacking(world, packing, 2600, 0.0);
+        world.bondContacts();
+        for (std::size_t k = 0; k < world.walls().size(); ++k)
+        {
+            Wall& W = world.wall(k);
+            W.motion = Wall::Motion::servo;
+            W.targetStress = 1e6;
+            W.maxSpeed = 0.05;
+        }
+        world.run(1000);
+        return world;
+    };
+    if (!kernels::setPairLoopCode(kernels::PairLoopCode::avx2))
+    {
+        WARN("this CPU has no AVX2: the generic code only");
+        CHECK(kernels::pairLoopCode() == kernels::PairLoopCode::generic);
+        return;
+    }
+    const World generic = runWith(kernels::PairLoopCode::generic);
+    const World avx2 = runWith(kernels::PairLoopCode::avx2);
+    REQUIRE(kernels::setPairLoopCode(initial));
+    std::printf("AVX2 against generic: %zu breaks, %zu\n",
+        generic.breaks().size(), avx2.breaks().size());
+    CHECK(generic.breaks().size() > 10);
+    CHECK(avx2.breaks().size() == generic.breaks().size());
+    for (std::size_t k = 0; k < generic.walls().size(); ++k)
+    {
+        CHECK(avx2.walls()[k].stress == generic.walls()[k].stress);
+    }
+    const Particles& P = generic.particles();
+    const Particles& Q = avx2.particles();
+    REQUIRE(P.size() == Q.size());
+    std::size_t same = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        same += P.x[i].x == Q.x[i].x && P.x[i].y == Q.x[i].y
+            && P.x[i].z == Q.x[i].z && P.w[i].x == Q.w[i].x;
+    }
+    CHECK(same == P.size());
 }

@@ -187,15 +187,97 @@ std::size_t pairLoop
             }
         }
 
+        // The arms lie along n: armA x F = la n x F, armB x F = -lb n x F
+        const Vec3 nxF = cross(k.n, F);
+        const double la = R[i] + 0.5*k.gap, lb = R[j] + 0.5*k.gap;
         f[j] += F;
         f[i] -= F;
-        m[j] += cross(k.armB, F) + M;
-        m[i] -= cross(k.armA, F) + M;
+        m[j] += M - lb*nxF;
+        m[i] -= M + la*nxF;
     }
     return broken;
 }
 
+// The same loop compiled twice: for any x86-64, and with AVX2 (three-operand
+// VEX code, fewer register copies), chosen at run time. flatten inlines the
+// loop and every model function into each, so the whole pass is compiled
+// for its target. No FMA in the second: a fused multiply-add rounds
+// a*b + c*d differently from c*d + a*b, so a pair stored as (j, i) after a
+// re-sort or on another decomposition would no longer give the mirror of
+// its (i, j) result to the last bit, and a restart on another process
+// count would drift after the first bond break it moves (issue 13 item 3;
+// measured: flat joints 1e-2 apart after 300 steps). Without it both
+// compilations give the same results bit for bit.
+template<bool Rolling>
+__attribute__((flatten)) std::size_t pairLoopGeneric
+(
+    Particles& p, std::vector<Pair>& pairs, std::vector<Vec3>& rolling,
+    BondStore& bonds, const models::ContactStiffness& stiffness,
+    const ContactParameters& contact, double momentFactor, double dt,
+    double time, double eventPressure, std::vector<BreakEvent>& breaks
+)
+{
+    return pairLoop<Rolling>
+    (
+        p, pairs, rolling, bonds, stiffness, contact, momentFactor, dt,
+        time, eventPressure, breaks
+    );
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#define DEM_PAIR_LOOP_AVX2 1
+template<bool Rolling>
+__attribute__((target("avx2"), flatten)) std::size_t pairLoopAvx2
+(
+    Particles& p, std::vector<Pair>& pairs, std::vector<Vec3>& rolling,
+    BondStore& bonds, const models::ContactStiffness& stiffness,
+    const ContactParameters& contact, double momentFactor, double dt,
+    double time, double eventPressure, std::vector<BreakEvent>& breaks
+)
+{
+    return pairLoop<Rolling>
+    (
+        p, pairs, rolling, bonds, stiffness, contact, momentFactor, dt,
+        time, eventPressure, breaks
+    );
+}
+#endif
+
+bool cpuHasAvx2()
+{
+#ifdef DEM_PAIR_LOOP_AVX2
+    __builtin_cpu_init();
+    return __builtin_cpu_supports("avx2");
+#else
+    return false;
+#endif
+}
+
+PairLoopCode& code()
+{
+    static PairLoopCode c =
+        cpuHasAvx2() ? PairLoopCode::avx2 : PairLoopCode::generic;
+    return c;
+}
+
 } // namespace
+
+
+PairLoopCode pairLoopCode()
+{
+    return code();
+}
+
+
+bool setPairLoopCode(PairLoopCode c)
+{
+    if (c == PairLoopCode::avx2 && !cpuHasAvx2())
+    {
+        return false;
+    }
+    code() = c;
+    return true;
+}
 
 
 std::size_t pairForces
@@ -213,19 +295,35 @@ std::size_t pairForces
     std::vector<BreakEvent>& breaks
 )
 {
-    if (contact.rollingFriction > 0.0 && rolling.size() == pairs.size())
+    const bool withRolling =
+        contact.rollingFriction > 0.0 && rolling.size() == pairs.size();
+#ifdef DEM_PAIR_LOOP_AVX2
+    if (code() == PairLoopCode::avx2)
     {
-        return pairLoop<true>
+        return withRolling
+          ? pairLoopAvx2<true>
+            (
+                p, pairs, rolling, bonds, stiffness, contact, momentFactor,
+                dt, time, eventPressure, breaks
+            )
+          : pairLoopAvx2<false>
+            (
+                p, pairs, rolling, bonds, stiffness, contact, momentFactor,
+                dt, time, eventPressure, breaks
+            );
+    }
+#endif
+    return withRolling
+      ? pairLoopGeneric<true>
+        (
+            p, pairs, rolling, bonds, stiffness, contact, momentFactor, dt,
+            time, eventPressure, breaks
+        )
+      : pairLoopGeneric<false>
         (
             p, pairs, rolling, bonds, stiffness, contact, momentFactor, dt,
             time, eventPressure, breaks
         );
-    }
-    return pairLoop<false>
-    (
-        p, pairs, rolling, bonds, stiffness, contact, momentFactor, dt,
-        time, eventPressure, breaks
-    );
 }
 
 } // namespace kernels

@@ -26,6 +26,17 @@ namespace dem
 namespace kernels
 {
 
+//- Which code the pair loop runs: compiled for any x86-64 (generic), or with
+//  AVX2 (the default where the CPU has it). Both give the same results bit
+//  for bit (no fused multiply-add; PairForces.cpp says why).
+enum class PairLoopCode { generic, avx2 };
+
+//- The code in use
+PairLoopCode pairLoopCode();
+
+//- Run this code from now on; false, and unchanged, if the CPU cannot
+bool setPairLoopCode(PairLoopCode code);
+
 //- The pair loop; rolling: the per-pair rolling moments (used when contact
 //  rollingFriction > 0 and one per pair). A bond that breaks is marked
 //  broken in the store and logged at time with eventPressure. Returns the
