@@ -187,13 +187,10 @@ std::size_t pairLoop
             }
         }
 
-        // The arms lie along n: armA x F = la n x F, armB x F = -lb n x F
-        const Vec3 nxF = cross(k.n, F);
-        const double la = R[i] + 0.5*k.gap, lb = R[j] + 0.5*k.gap;
         f[j] += F;
         f[i] -= F;
-        m[j] += M - lb*nxF;
-        m[i] -= M + la*nxF;
+        m[j] += cross(k.armB, F) + M;
+        m[i] -= cross(k.armA, F) + M;
     }
     return broken;
 }
@@ -201,13 +198,13 @@ std::size_t pairLoop
 // The same loop compiled twice: for any x86-64, and with AVX2 (three-operand
 // VEX code, fewer register copies), chosen at run time. flatten inlines the
 // loop and every model function into each, so the whole pass is compiled
-// for its target. No FMA in the second: a fused multiply-add rounds
-// a*b + c*d differently from c*d + a*b, so a pair stored as (j, i) after a
-// re-sort or on another decomposition would no longer give the mirror of
-// its (i, j) result to the last bit, and a restart on another process
-// count would drift after the first bond break it moves (issue 13 item 3;
-// measured: flat joints 1e-2 apart after 300 steps). Without it both
-// compilations give the same results bit for bit.
+// for its target. Both give the same results bit for bit: no FMA in the
+// second. A fused multiply-add rounds otherwise, and genesis is chaotic (a
+// changed last bit moves every particle), so every sample the tutorials
+// build, and with it every study's reference numbers, would change with
+// the CPU; a restart on another decomposition drifts with it too (flat
+// joints 1.25e-2 apart after 300 steps where they stay 1e-13 apart;
+// doc/performance.md).
 template<bool Rolling>
 __attribute__((flatten)) std::size_t pairLoopGeneric
 (

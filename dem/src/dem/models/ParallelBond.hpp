@@ -115,26 +115,14 @@ inline bool updateBond
     b.mn -= b.ksJ*dThn;
     b.ms -= b.knI*dThs;
 
-    // Eq 8 and 9 compared in squares: the same test as sigma >= sigma_c and
-    // tau >= tau_c, without the square roots of |Ms| and |Fs|
-    const double tensionLeft = b.sigmaC + b.fn*b.invArea;
-    const double bending = beta*b.rbOverI;
-    if
-    (
-        tensionLeft <= 0.0
-     || bending*bending*norm2(b.ms) >= tensionLeft*tensionLeft
-    )
+    const double sigma = bondTensileStress(b, beta);
+    if (sigma >= b.sigmaC)
     {
         mode = BreakMode::tension;
         return true;
     }
-    const double shearLeft =
-        b.cohesion + b.fn*b.invArea*b.tanPhi - beta*std::abs(b.mn)*b.rbOverJ;
-    if
-    (
-        shearLeft <= 0.0
-     || b.invArea*b.invArea*norm2(b.fs) >= shearLeft*shearLeft
-    )
+    const double tau = bondShearStress(b, beta);
+    if (tau >= b.cohesion + b.fn*b.invArea*b.tanPhi)
     {
         mode = BreakMode::shear;
         return true;
