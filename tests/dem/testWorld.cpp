@@ -30,7 +30,13 @@ Packing smallBox(std::uint64_t seed)
     return packBox(pp);
 }
 
-World bondedBox(const Packing& pk, std::uint64_t seed)
+//- strength, spread: the bonds' sigma_c and c and their standard deviation
+//  (by default too strong to break)
+World bondedBox
+(
+    const Packing& pk, std::uint64_t seed, double strength = 1e12,
+    double spread = 0.0
+)
 {
     ContactParameters cp;
     cp.modulus = 1e8;
@@ -39,8 +45,10 @@ World bondedBox(const Packing& pk, std::uint64_t seed)
     BondParameters bp;
     bp.modulus = 1e8;
     bp.stiffnessRatio = 2.5;
-    bp.tensileStrength = 1e12;
-    bp.cohesion = 1e12;
+    bp.tensileStrength = strength;
+    bp.tensileStrengthStd = spread;
+    bp.cohesion = strength;
+    bp.cohesionStd = spread;
     bp.gapTolerance = 0.05e-3;
     IntegrationParameters ip;
     World world(cp, bp, ip, seed);
@@ -544,21 +552,7 @@ TEST_CASE("the pair loop's AVX2 code gives the generic code's results bit "
     auto runWith = [&packing](kernels::PairLoopCode code)
     {
         REQUIRE(kernels::setPairLoopCode(code));
-        ContactParameters cp;
-        cp.modulus = 1e8;
-        cp.stiffnessRatio = 2.5;
-        cp.friction = 0.5;
-        BondParameters bp;
-        bp.modulus = 1e8;
-        bp.stiffnessRatio = 2.5;
-        bp.tensileStrength = 3e5;
-        bp.tensileStrengthStd = 1e5;
-        bp.cohesion = 3e5;
-        bp.cohesionStd = 1e5;
-        bp.gapTolerance = 0.05e-3;
-        World world(cp, bp, IntegrationParameters{}, 12);
-        addPacking(world, packing, 2600, 0.0);
-        world.bondContacts();
+        World world = bondedBox(packing, 12, 3e5, 1e5);
         for (std::size_t k = 0; k < world.walls().size(); ++k)
         {
             Wall& W = world.wall(k);

@@ -3,6 +3,7 @@
 #include "dem/models/LinearContact.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace dem
 {
@@ -205,38 +206,21 @@ std::size_t pairLoop
 // the CPU; a restart on another decomposition drifts with it too (flat
 // joints 1.25e-2 apart after 300 steps where they stay 1e-13 apart;
 // doc/performance.md).
-template<bool Rolling>
-__attribute__((flatten)) std::size_t pairLoopGeneric
-(
-    Particles& p, std::vector<Pair>& pairs, std::vector<Vec3>& rolling,
-    BondStore& bonds, const models::ContactStiffness& stiffness,
-    const ContactParameters& contact, double momentFactor, double dt,
-    double time, double eventPressure, std::vector<BreakEvent>& breaks
-)
+template<bool Rolling, class... Args>
+__attribute__((flatten)) std::size_t pairLoopGeneric(Args&&... args)
 {
-    return pairLoop<Rolling>
-    (
-        p, pairs, rolling, bonds, stiffness, contact, momentFactor, dt,
-        time, eventPressure, breaks
-    );
+    return pairLoop<Rolling>(std::forward<Args>(args)...);
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #define DEM_PAIR_LOOP_AVX2 1
-template<bool Rolling>
+template<bool Rolling, class... Args>
 __attribute__((target("avx2"), flatten)) std::size_t pairLoopAvx2
 (
-    Particles& p, std::vector<Pair>& pairs, std::vector<Vec3>& rolling,
-    BondStore& bonds, const models::ContactStiffness& stiffness,
-    const ContactParameters& contact, double momentFactor, double dt,
-    double time, double eventPressure, std::vector<BreakEvent>& breaks
+    Args&&... args
 )
 {
-    return pairLoop<Rolling>
-    (
-        p, pairs, rolling, bonds, stiffness, contact, momentFactor, dt,
-        time, eventPressure, breaks
-    );
+    return pairLoop<Rolling>(std::forward<Args>(args)...);
 }
 #endif
 
