@@ -360,3 +360,70 @@ TEST_CASE("bond strength: same seed, same strengths; bad parameters refused",
     CHECK_THROWS_AS(World(ContactParameters{}, bad, IntegrationParameters{}),
         std::invalid_argument);
 }
+
+
+TEST_CASE("bond strength drawn by ids: the distributions' moments, the same"
+          " strength for the same pair of ids whatever the particles' order,"
+          " the world's generator untouched",
+          "[unit][bondStrength]")
+{
+    // A chain of 4001 touching particles, laid along +x and along -x (the
+    // Morton re-sort then stores the pairs in opposite orders), by ids and,
+    // to show the test can tell, in sequence
+    const int n = 4001;
+    for (const auto dist : {BondParameters::Distribution::normal,
+                            BondParameters::Distribution::weibull})
+    {
+        BondParameters bp = pairBond(5e6, 8e6);
+        bp.tensileStrengthStd = 1e6;
+        bp.cohesionStd = 2e6;
+        bp.strengthDistribution = dist;
+        bp.gapTolerance = 1e-9;
+        const auto make = [&](double direction, World::BondDraw draw)
+        {
+            World w(ContactParameters{}, bp, IntegrationParameters{}, 11);
+            for (int k = 0; k < n; ++k)
+            {
+                w.addParticle({direction*2*R*k, 0, 0}, R, rho);
+            }
+            w.initialise();
+            const auto rng = w.random().state();
+            REQUIRE(w.bondContacts(draw) == std::size_t(n - 1));
+            if (draw == World::BondDraw::byIds)
+            {
+                CHECK(w.random().state() == rng);
+            }
+            // sigma_c and c of the bond (k, k + 1), by k
+            std::vector<double> sc(n - 1), c(n - 1);
+            const Particles& P = w.particles();
+            for (const models::Bond& b : w.bonds())
+            {
+                const auto k = std::size_t(std::min(P.id[b.i], P.id[b.j]));
+                sc[k] = b.sigmaC;
+                c[k] = b.cohesion;
+            }
+            return std::make_pair(sc, c);
+        };
+        const auto forward = make(+1.0, World::BondDraw::byIds);
+        const auto backward = make(-1.0, World::BondDraw::byIds);
+        CHECK(forward == backward);
+        const auto fs = make(+1.0, World::BondDraw::sequence);
+        const auto bs = make(-1.0, World::BondDraw::sequence);
+        CHECK(fs != bs);
+        CHECK(forward != fs);
+
+        // 4000 draws: the mean within 4 standard errors (cov/sqrt(n): 0.3 %
+        // and 0.4 %), the cov within 0.015 (its standard error about
+        // cov/sqrt(2 n) = 0.0022 and 0.0028 with the Weibull's heavier
+        // tail)
+        const Moments ms = moments(forward.first), mc = moments(forward.second);
+        std::printf("bond strength by ids (%s): sigma_c mean %.5g cov %.4f,"
+            " c mean %.5g cov %.4f\n",
+            dist == BondParameters::Distribution::normal ? "normal" : "Weibull",
+            ms.mean, ms.cov, mc.mean, mc.cov);
+        CHECK(ms.mean == Approx(5e6).epsilon(4*0.2/std::sqrt(4000.0)));
+        CHECK(mc.mean == Approx(8e6).epsilon(4*0.25/std::sqrt(4000.0)));
+        CHECK(ms.cov == Approx(0.2).margin(0.015));
+        CHECK(mc.cov == Approx(0.25).margin(0.015));
+    }
+}

@@ -238,6 +238,28 @@ void BondStore::compact()
 }
 
 
+void BondStore::mirror(models::Bond& b, models::ElementState* e) const
+{
+    std::swap(b.i, b.j);
+    b.fs = -b.fs;
+    b.ms = -b.ms;
+    if (nElements_)
+    {
+        // The face seen from the other side: mirrored sectors, the shear
+        // forces on the new B
+        for (int ring = 0; ring < nRadial_; ++ring)
+        {
+            models::ElementState* q = e + ring*nAngular_;
+            std::reverse(q, q + nAngular_);
+        }
+        for (int k = 0; k < nElements_; ++k)
+        {
+            e[k].fs = -e[k].fs;
+        }
+    }
+}
+
+
 void BondStore::renumber(const std::vector<std::int32_t>& newIndex)
 {
     const std::size_t ne = std::size_t(nElements_);
@@ -248,24 +270,7 @@ void BondStore::renumber(const std::vector<std::int32_t>& newIndex)
         b.j = newIndex[b.j];
         if (b.i > b.j)
         {
-            std::swap(b.i, b.j);
-            b.fs = -b.fs;
-            b.ms = -b.ms;
-            if (ne)
-            {
-                // The face seen from the other side: mirrored sectors, the
-                // shear forces on the new B
-                models::ElementState* e = elements_.data() + r*ne;
-                for (int ring = 0; ring < nRadial_; ++ring)
-                {
-                    models::ElementState* q = e + ring*nAngular_;
-                    std::reverse(q, q + nAngular_);
-                }
-                for (std::size_t k = 0; k < ne; ++k)
-                {
-                    e[k].fs = -e[k].fs;
-                }
-            }
+            mirror(b, ne ? elements_.data() + r*ne : nullptr);
         }
     }
     if (!ne)

@@ -111,6 +111,12 @@ public:
     //- Drop the broken rows (an unbonded flat-joint face is kept)
     void compact();
 
+    //- A row seen from its other particle: A and B swapped, the loads on
+    //  the new B (its shear force and moment, with flat joints each
+    //  element's, the sectors mirrored) of the other sign; e: the row's
+    //  elements (unused with parallel bonds). Its own inverse, exactly
+    void mirror(models::Bond& b, models::ElementState* e) const;
+
     //- The particles renumbered by newIndex (a permutation): rows remapped,
     //  A and B swapped where needed (loads on B change sign), re-sorted
     void renumber(const std::vector<std::int32_t>& newIndex);

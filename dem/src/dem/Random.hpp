@@ -32,6 +32,17 @@ public:
         }
     }
 
+    //- SplitMix64's output function of z + the golden gamma: a bijection
+    //  of 64-bit words whose every output bit depends on every input bit,
+    //  for seeds made of several keys (mix(mix(a) ^ b))
+    static std::uint64_t mix(std::uint64_t z)
+    {
+        z += 0x9e3779b97f4a7c15ULL;
+        z = (z ^ (z >> 30))*0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27))*0x94d049bb133111ebULL;
+        return z ^ (z >> 31);
+    }
+
     std::uint64_t next()
     {
         const std::uint64_t result = rotl(s_[1]*5, 7)*9;

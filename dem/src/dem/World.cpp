@@ -286,15 +286,55 @@ void World::addSymmetryPlane(const SymmetryPlane& plane)
 
 std::size_t World::bondContacts()
 {
-    refuseDecomposed(bool(comm_), "bondContacts");
+    return bondContacts(comm_ ? BondDraw::byIds : BondDraw::sequence);
+}
+
+
+std::size_t World::bondContacts(BondDraw draw)
+{
+    const bool byIds = draw == BondDraw::byIds;
+    if (comm_ && !byIds)
+    {
+        throw std::logic_error
+        (
+            "dem::World::bondContacts: strengths drawn in sequence on a"
+            " decomposed world (the pair list's order is the decomposition's):"
+            " draw them by ids"
+        );
+    }
     if (!valid_)
     {
         initialise();
     }
     const double tol = std::max(0.0, bond_.gapTolerance);
     std::vector<std::uint64_t> keys;
+    // The radius range of the whole sample (decomposed: of every rank's
+    // own particles), for the search's cutoff and the strength groups
+    double range[2] =
+    {
+        -std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()
+    };
+    for (std::size_t i = 0; i < nOwned(); ++i)
+    {
+        range[0] = std::max(range[0], -p_.radius[i]);
+        range[1] = std::max(range[1], p_.radius[i]);
+    }
+    maxOverRanks(range, 2);
+    const double rMin = -range[0], rMax = range[1];
+    if (p_.size() == 0)
+    {
+        std::size_t none = 0;
+        if (comm_)
+        {
+            // the others' count, collectively
+            std::uint64_t n = 0;
+            comm_->sum(&n, 1);
+            none = std::size_t(n);
+        }
+        return none;
+    }
     // Search with a cutoff just beyond the tolerance, then test exactly
-    double rMin = *std::min_element(p_.radius.begin(), p_.radius.end());
     search_.build(p_.x, p_.radius, tol + 1e-9*rMin, keys);
 
     std::vector<models::Bond> made;
@@ -302,7 +342,6 @@ std::size_t World::bondContacts()
     std::vector<models::ElementState> elements;
     const std::size_t ne = std::size_t(bonds_.nElements());
     const double tanPhi = std::tan(bond_.frictionAngle);
-    const double rMax = *std::max_element(p_.radius.begin(), p_.radius.end());
     const models::StrengthSampler tensile
     (
         bond_.tensileStrength, bond_.tensileStrengthStd,
@@ -312,13 +351,28 @@ std::size_t World::bondContacts()
     (
         bond_.cohesion, bond_.cohesionStd, bond_.strengthDistribution
     );
+    // By ids: each bond's generator from the pair's ids and this world's
+    // state, which every rank shares
+    std::uint64_t base = 0;
+    for (const std::uint64_t w : random_.state())
+    {
+        base = Random::mix(base ^ w);
+    }
     const std::vector<models::Bond>& rows = bonds_.rows();
     auto existing = rows.begin();
     for (const std::uint64_t key : keys)
     {
         const auto i = std::int32_t(key >> 32);
         const auto j = std::int32_t(key & 0xffffffffULL);
-        const double gap = norm(p_.x[j] - p_.x[i]) - p_.radius[i] - p_.radius[j];
+        // By ids, the bond is made from its lower-id particle A to B, as
+        // on any rank and in any order, and stored (i, j) mirrored
+        const bool flip = byIds && p_.id[i] > p_.id[j];
+        const std::int32_t a = flip ? j : i, b = flip ? i : j;
+        if (std::size_t(a) >= nOwned())
+        {
+            continue;   // decomposed: the rank of the lower id bonds it
+        }
+        const double gap = norm(p_.x[b] - p_.x[a]) - p_.radius[a] - p_.radius[b];
         if (gap > tol)
         {
             continue;
@@ -336,36 +390,55 @@ std::size_t World::bondContacts()
         {
             continue;
         }
-        models::Bond b{};
-        b.i = i;
-        b.j = j;
+        Random own
+        (
+            byIds
+          ? Random::mix(Random::mix(base ^ std::uint64_t(p_.id[a])) ^ std::uint64_t(p_.id[b]))
+          : 0
+        );
+        Random& rng = byIds ? own : random_;
+        models::Bond bd{};
+        bd.i = a;
+        bd.j = b;
         models::initialiseBond
         (
-            b, p_.radius[i], p_.radius[j], bond_.radiusMultiplier,
+            bd, p_.radius[a], p_.radius[b], bond_.radiusMultiplier,
             bond_.modulus, bond_.stiffnessRatio
         );
-        drawStrengths(b, tensile, cohesion, rMin, rMax);
-        b.tanPhi = tanPhi;
+        drawStrengths(bd, tensile, cohesion, rMin, rMax, rng);
+        bd.tanPhi = tanPhi;
         if (ne)
         {
             faces.emplace_back();
             elements.resize(elements.size() + ne);
-            if
-            (
-                installFace(b, faces.back(), elements.data() + elements.size() - ne)
-             == 0
-            )
+            models::ElementState* e = elements.data() + elements.size() - ne;
+            if (installFace(bd, faces.back(), e, rng) == 0)
             {
                 faces.pop_back();
                 elements.resize(elements.size() - ne);
                 continue;
             }
+            if (flip)
+            {
+                bonds_.mirror(bd, e);
+            }
         }
-        made.push_back(b);
+        else if (flip)
+        {
+            bonds_.mirror(bd, nullptr);
+        }
+        made.push_back(bd);
     }
     bonds_.insert(made, faces, elements);
     valid_ = false;
-    return made.size();
+    std::size_t nMade = made.size();
+    if (comm_)
+    {
+        std::uint64_t n = nMade;
+        comm_->sum(&n, 1);
+        nMade = std::size_t(n);
+    }
+    return nMade;
 }
 
 
@@ -413,14 +486,14 @@ bool World::addBond(std::int32_t i, std::int32_t j)
         (
             bond_.cohesion, bond_.cohesionStd, bond_.strengthDistribution
         ),
-        rMin, rMax
+        rMin, rMax, random_
     );
     b.tanPhi = std::tan(bond_.frictionAngle);
     if (bonds_.flatJoint())
     {
         models::FlatJointFace face;
         std::vector<models::ElementState> e(std::size_t(bonds_.nElements()));
-        if (installFace(b, face, e.data()) == 0)
+        if (installFace(b, face, e.data(), random_) == 0)
         {
             return false;
         }
@@ -439,7 +512,8 @@ int World::installFace
 (
     const models::Bond& b,
     models::FlatJointFace& face,
-    models::ElementState* elements
+    models::ElementState* elements,
+    Random& rng
 )
 {
     const BondParameters::FlatJoint& fj = bond_.flatJoint;
@@ -464,7 +538,7 @@ int World::installFace
         models::ElementState& e = elements[q];
         e = models::ElementState{};
         const bool gapped =
-            fj.gappedFraction > 0 && random_.uniform() < fj.gappedFraction;
+            fj.gappedFraction > 0 && rng.uniform() < fj.gappedFraction;
         e.bonded = gapped ? 0 : 1;
         e.gap = gapped ? std::max(gap, 0.0) + fj.installationGap : std::min(gap, 0.0);
         e.fn = e.gap < 0 ? -face.kn*face.radius*face.radius*bonds_.faceGeometry()[q].area*e.gap : 0.0;
@@ -480,11 +554,12 @@ void World::drawStrengths
     const models::StrengthSampler& tensile,
     const models::StrengthSampler& cohesion,
     double rMin,
-    double rMax
+    double rMax,
+    Random& rng
 )
 {
-    b.sigmaC = tensile.draw(random_);
-    b.cohesion = cohesion.draw(random_);
+    b.sigmaC = tensile.draw(rng);
+    b.cohesion = cohesion.draw(rng);
     if (bond_.strengthGroups > 1)
     {
         const double r = std::min(p_.radius[b.i], p_.radius[b.j]);

@@ -182,9 +182,27 @@ public:
 
     void addSymmetryPlane(const SymmetryPlane& plane);
 
+    //- How bondContacts draws a new bond's strengths (and, with flat
+    //  joints, which elements are gapped)
+    enum class BondDraw
+    {
+        //- From this world's generator, in the order of the pair list
+        //  (which particle indices, so re-sorting and decomposition, set)
+        sequence,
+        //- From a generator of the bond's own, seeded by the pair's ids
+        //  and this world's generator state (which it does not advance):
+        //  the same bonds whatever the particles' order or the ranks
+        byIds
+    };
+
     //- Bond every pair with gap <= gapTolerance; strengths drawn from the
-    //  parameters' distributions with this world's RNG. Returns bonds made.
+    //  parameters' distributions, serial: in sequence, decomposed
+    //  (collective): by ids, each rank the pairs whose lower-id particle
+    //  is its own. Returns the bonds made (decomposed: on all ranks).
     std::size_t bondContacts();
+    //- The same with the draw given; decomposed, sequence is refused
+    //  (its order depends on the decomposition)
+    std::size_t bondContacts(BondDraw draw);
 
     //- Bond a particular pair (indices); returns false if already bonded
     //  or, with flat joints, when every element of its face drew gapped
@@ -262,6 +280,21 @@ public:
         std::shared_ptr<Communicator> comm,
         const Decomposition& d,
         double shell = 0.0
+    );
+    //- Collective: become a decomposed world over the boxes d whose
+    //  particles are the parts the ranks hold now, each particle on one
+    //  rank (any: each moves to its box's rank), ids: their global ids,
+    //  as many as this rank's particles, together 0..N-1 over the ranks.
+    //  For a world built in parts (a sample no rank holds whole): every
+    //  rank has the same walls and no bonds, pairs or breaks. Throws
+    //  std::invalid_argument on every rank when the ids are not a
+    //  numbering of the whole, or as decompose does.
+    void decomposeParts
+    (
+        std::shared_ptr<Communicator> comm,
+        const Decomposition& d,
+        double shell,
+        const std::vector<std::int64_t>& ids
     );
 
     bool decomposed() const { return bool(comm_); }
@@ -417,7 +450,8 @@ private:
         const models::StrengthSampler& tensile,
         const models::StrengthSampler& cohesion,
         double rMin,
-        double rMax
+        double rMax,
+        Random& rng
     );
     //- A new flat-joint bond's face and elements (bonded or, drawn with
     //  the gapped fraction, gapped); returns the bonded elements (none:
@@ -426,7 +460,8 @@ private:
     (
         const models::Bond& b,
         models::FlatJointFace& face,
-        models::ElementState* elements
+        models::ElementState* elements,
+        Random& rng
     );
     void rebuild();
     void reorder();
@@ -440,6 +475,14 @@ private:
     void integrate(double dt);
 
     // Decomposition (WorldDecomposition.cpp)
+    //- decompose's checks of the boxes and the shell (throws before
+    //  anything changes), then this world's communicator and boxes
+    void startDecomposition
+    (
+        std::shared_ptr<Communicator> comm,
+        const Decomposition& d,
+        double shell
+    );
     //- Migrate the particles that left this rank's box (from a replicated
     //  world: drop the others'), with the pairs and bonds they own; renew
     //  the ghosts; remap every list to the new indices

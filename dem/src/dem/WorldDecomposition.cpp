@@ -318,6 +318,92 @@ void World::decompose
     {
         throw std::logic_error("dem::World::decompose: already decomposed");
     }
+    if (!(shell > 0))
+    {
+        shell = defaultGhostShell();
+    }
+    startDecomposition(std::move(comm), d, shell);
+    // Every rank holds the whole world's break log: shared from here on
+    breaksShared_ = breaks_.size();
+    bonds_.compact();
+    redistribute(true);
+    valid_ = false;
+}
+
+
+void World::decomposeParts
+(
+    std::shared_ptr<Communicator> comm,
+    const Decomposition& d,
+    double shell,
+    const std::vector<std::int64_t>& ids
+)
+{
+    if (!comm)
+    {
+        throw std::invalid_argument("dem::World::decomposeParts: no communicator");
+    }
+    if (comm_)
+    {
+        throw std::logic_error("dem::World::decomposeParts: already decomposed");
+    }
+    // The parts together: ids 0..N-1, each once (their count, sum and
+    // largest say so unless two errors cancel), and nothing that would
+    // name a particle by another rank's index
+    const std::size_t n = p_.size();
+    std::uint64_t sums[3] = {n, 0, 0};
+    double largest[3] =
+    {
+        -1.0,
+        -std::numeric_limits<double>::infinity(),
+        -std::numeric_limits<double>::infinity()
+    };
+    bool bad = ids.size() != n || !bonds_.rows().empty()
+            || !pairs_.rows().empty() || !breaks_.empty();
+    for (std::size_t i = 0; !bad && i < n; ++i)
+    {
+        bad = ids[i] < 0;
+        sums[1] += std::uint64_t(ids[i]);
+        largest[0] = std::max(largest[0], double(ids[i]));
+        largest[1] = std::max(largest[1], -p_.radius[i]);
+        largest[2] = std::max(largest[2], p_.radius[i]);
+    }
+    sums[2] = bad ? 1 : 0;
+    comm->sum(sums, 3);
+    comm->max(largest, 3);
+    const std::uint64_t total = sums[0];
+    const std::uint64_t idSum = total % 2 == 0
+        ? (total/2)*(total - 1) : total*((total - 1)/2);
+    if (sums[2] || sums[1] != idSum || largest[0] + 1 != double(total))
+    {
+        throw std::invalid_argument
+        (
+            "dem::World::decomposeParts: the ranks' particles are not one"
+            " world's parts (ids " + std::string(sums[2] ? "missing, negative"
+            " or with bonds, pairs or breaks beside them" : "not 0..N-1 each"
+            " once") + ", " + std::to_string(total) + " particles)"
+        );
+    }
+    if (!(shell > 0))
+    {
+        shell = defaultGhostShell(-largest[1], largest[2], integration_, bond_);
+    }
+    startDecomposition(std::move(comm), d, shell);
+    p_.id = ids;
+    breaksShared_ = 0;
+    sorted_ = false;
+    redistribute(false);
+    valid_ = false;
+}
+
+
+void World::startDecomposition
+(
+    std::shared_ptr<Communicator> comm,
+    const Decomposition& d,
+    double shell
+)
+{
     const std::array<int, 3>& cells = d.cells;
     if
     (
@@ -356,10 +442,6 @@ void World::decompose
         }
     }
     const std::size_t n = p_.size();
-    if (!(shell > 0))
-    {
-        shell = defaultGhostShell();
-    }
     if (d.thinnest() < shell)
     {
         throw std::invalid_argument
@@ -371,16 +453,11 @@ void World::decompose
         );
     }
     comm_ = std::move(comm);
-    // Every rank holds the whole world's break log: shared from here on
-    breaksShared_ = breaks_.size();
     decomposition_ = d;
     shell_ = shell;
     nOwned_ = n;
     sendBuffers_.assign(std::size_t(comm_->size()), {});
     recvBuffers_.assign(std::size_t(comm_->size()), {});
-    bonds_.compact();
-    redistribute(true);
-    valid_ = false;
 }
 
 

@@ -36,11 +36,12 @@ Description
     In parallel (mpirun -np N bpmGenerateSample -parallel, in the case as
     it is: no decomposePar, no mesh) the packing, the installation and the
     floater rounds step decomposed over the N processes (libdem's
-    decomposed World, boxes of dem::Decomposition::grid), the
-    installed sample is gathered, and the first process cuts the bore,
-    bonds it and writes constant/sample.h5 as a serial run does. The same
-    N gives the same sample; another N another sample of the same
-    statistics (doc/utilities/bpmGenerateSample.md).
+    decomposed World, boxes of dem::Decomposition::grid), and so do the
+    cutting of the bore and the bonding: each process keeps its part of
+    the sample (each bond's strengths drawn by its particles' ids), and
+    all write the one constant/sample.h5 together (parallel HDF5), the
+    format of a serial run's. The same N gives the same sample; another N
+    another sample of the same statistics (doc/utilities/bpmGenerateSample.md).
 
 Usage
     \b bpmGenerateSample [OPTION]
@@ -306,10 +307,12 @@ int main(int argc, char *argv[])
 
         // ---- output: only now that everything succeeded --------------------
 
-        // Every process holds the same whole sample: the first writes it
+        // In parallel every process holds its part of the sample: all
+        // write the one file (collective; serial files and parallel ones
+        // are the same format)
+        dem::io::writeState(world, statePath);
         if (Pstream::master())
         {
-            dem::io::writeState(world, statePath);
             mkDir(reportDir);
             writeReport(reportDir/"report.dat", runTime.globalPath(), rows);
         }

@@ -54,10 +54,11 @@ Packing box(std::size_t n, std::uint64_t seed)
     return packBox(pp);
 }
 
-World bondedBox
+//- The packing's world with the bonded-box parameters, not yet bonded
+World boxWorld
 (
     const Packing& pk, bool flatJoint, std::uint64_t seed,
-    double strength = 1e12
+    double strength = 1e12, int strengthGroups = 1
 )
 {
     ContactParameters cp;
@@ -72,6 +73,8 @@ World bondedBox
     bp.tensileStrengthStd = strength < 1e12 ? 0.3*strength : 0.0;
     bp.cohesionStd = bp.tensileStrengthStd;
     bp.gapTolerance = 0.05e-3;
+    bp.strengthGroups = strengthGroups;
+    bp.groupReduction = strengthGroups > 1 ? 0.5 : 0.0;
     if (flatJoint)
     {
         bp.model = BondParameters::Model::flatJoint;
@@ -87,6 +90,16 @@ World bondedBox
     ip.damping = 0.0;
     World world(cp, bp, ip, seed);
     addPacking(world, pk, 2600, 0.0);
+    return world;
+}
+
+World bondedBox
+(
+    const Packing& pk, bool flatJoint, std::uint64_t seed,
+    double strength = 1e12
+)
+{
+    World world = boxWorld(pk, flatJoint, seed, strength);
     world.bondContacts();
     return world;
 }
@@ -748,7 +761,50 @@ TEST_CASE("decomposed: bad decompositions are refused", "[mpi]")
     }
     World d = w;
     d.decompose(demTestCommunicator, along(2));
-    CHECK_THROWS_WITH(d.bondContacts(), Catch::Contains("not on a decomposed world"));
+    CHECK_THROWS_WITH
+    (
+        d.bondContacts(World::BondDraw::sequence),
+        Catch::Contains("drawn in sequence on a decomposed world")
+    );
+    CHECK_THROWS_WITH(d.addBond(0, 1), Catch::Contains("not on a decomposed world"));
+
+    // Parts that are not one world's: refused on every rank, nothing changed
+    {
+        const Particles& P = w.particles();
+        const int me = demTestCommunicator->rank();
+        const std::size_t nPart = P.size()/std::size_t(n);
+        const auto part = [&](std::int64_t shift)
+        {
+            World q(w.contactParameters(), w.bondParameters(), w.integration());
+            std::vector<std::int64_t> ids;
+            for (std::size_t i = std::size_t(me)*nPart; i < std::size_t(me + 1)*nPart; ++i)
+            {
+                q.addParticle(P.x[i], P.radius[i], 2600);
+                ids.push_back(std::int64_t(i - std::size_t(me)*nPart)*n + me + shift);
+            }
+            return std::make_pair(q, ids);
+        };
+        const Decomposition boxes = d.decomposition();
+        auto good = part(0);
+        good.first.decomposeParts(demTestCommunicator, boxes, 0.0, good.second);
+        double total = double(good.first.nOwned());
+        good.first.sumOverRanks(&total, 1);
+        CHECK(total == double(nPart*std::size_t(n)));
+        auto shifted = part(1);   // ids 1..N: not 0..N-1
+        CHECK_THROWS_WITH
+        (
+            shifted.first.decomposeParts(demTestCommunicator, boxes, 0.0, shifted.second),
+            Catch::Contains("not one world's parts")
+        );
+        CHECK_FALSE(shifted.first.decomposed());
+        auto few = part(0);
+        few.second.pop_back();   // an id short
+        CHECK_THROWS_WITH
+        (
+            few.first.decomposeParts(demTestCommunicator, boxes, 0.0, few.second),
+            Catch::Contains("not one world's parts")
+        );
+    }
 }
 
 
@@ -1198,8 +1254,79 @@ TEST_CASE("decomposed: balanced planes give each rank as many particles of"
 }
 
 
-TEST_CASE("decomposed: genesis over the ranks gives the same sample on every"
-          " rank, again bit for bit, of the serial sample's statistics",
+TEST_CASE("decomposed: bonding on the ranks makes the bonds a serial world"
+          " makes by ids, bit for bit (parallel bonds with strength groups,"
+          " flat joints with gapped elements), along x, y and z",
+          "[mpi][bond]")
+{
+    const Packing pk = box(3000, 21);
+    const int ranks = demTestCommunicator->size();
+    for (const bool flatJoint : {false, true})
+    {
+        World serial = boxWorld(pk, flatJoint, 5, 5e6, flatJoint ? 1 : 3);
+        const std::size_t nSerial = serial.bondContacts(World::BondDraw::byIds);
+        const WorldState s = World::inIdOrder(serial.state());
+        REQUIRE(nSerial == s.bonds.size());
+        for (int axis = 0; axis < 3; ++axis)
+        {
+            std::array<int, 3> cells{1, 1, 1};
+            cells[std::size_t(axis)] = ranks;
+            World w = boxWorld(pk, flatJoint, 5, 5e6, flatJoint ? 1 : 3);
+            w.decompose(demTestCommunicator, cells);
+            CHECK_THROWS_AS
+            (
+                w.bondContacts(World::BondDraw::sequence), std::logic_error
+            );
+            const std::size_t made = w.bondContacts();
+            const WorldState g = w.gatherState();
+            std::printf
+            (
+                "decomposed bonding (%s, axis %d, %d ranks): %zu bonds on"
+                " this rank of %zu (serial %zu)\n",
+                flatJoint ? "flat joints" : "parallel bonds", axis, ranks,
+                w.bonds().size(), made, nSerial
+            );
+            CHECK(made == nSerial);
+            CHECK(sameBytes(g.bonds, s.bonds));
+            CHECK(sameBytes(g.faces, s.faces));
+            CHECK(sameBytes(g.elements, s.elements));
+        }
+        if (flatJoint)
+        {
+            std::size_t gapped = 0;
+            for (const models::ElementState& e : s.elements)
+            {
+                gapped += e.bonded == 0;
+            }
+            // a fifth of the elements drawn gapped (the pairs whose every
+            // element drew gapped are not bonded)
+            CHECK(double(gapped) > 0.1*double(s.elements.size()));
+        }
+    }
+}
+
+
+//- The bonds of a whole state (gatherState: in id order) made again on a
+//  serial world of its particles, with the strengths drawn by ids from a
+//  world of this seed that has drawn nothing (the genesis's bonded world)
+std::vector<models::Bond> bondedByIds
+(
+    const WorldState& s, const GenesisParameters& gp
+)
+{
+    World fresh(gp.contact, gp.bond, gp.integration, gp.seed);
+    for (std::size_t i = 0; i < s.particles.size(); ++i)
+    {
+        fresh.addParticle(s.particles.x[i], s.particles.radius[i], 1000.0);
+    }
+    fresh.bondContacts(World::BondDraw::byIds);
+    return World::inIdOrder(fresh.state()).bonds;
+}
+
+
+TEST_CASE("decomposed: genesis over the ranks gives a decomposed sample, again"
+          " bit for bit, of the serial sample's statistics, each bond drawn by"
+          " ids as a serial world would draw it",
           "[mpi][genesis]")
 {
     // The physics tests' sample (tests/dem/testGenesis.cpp): 13 mm, radii
@@ -1227,34 +1354,57 @@ TEST_CASE("decomposed: genesis over the ranks gives the same sample on every"
         (unsigned long long)r.installSteps, (unsigned long long)rs.installSteps
     );
 
-    // A whole serial World, the same on every rank
-    CHECK_FALSE(w.decomposed());
-    std::vector<char> mine;
+    // Decomposed: each rank holds its part, no rank the whole
+    REQUIRE(w.decomposed());
+    double owned[2] = {double(w.nOwned()), double(w.nOwned())};
+    w.sumOverRanks(owned, 1);
+    w.maxOverRanks(owned + 1, 1);
+    CHECK(owned[0] == double(r.nParticles));
+    if (ranks > 1)
     {
-        const Particles& P = w.particles();
-        const auto add = [&](const void* p, std::size_t n)
-        {
-            mine.insert(mine.end(), (const char*)p, (const char*)p + n);
-        };
-        add(P.x.data(), P.x.size()*sizeof(Vec3));
-        add(P.radius.data(), P.radius.size()*sizeof(double));
-        for (const models::Bond& b : w.bonds())
-        {
-            add(&b.sigmaC, sizeof(double));
-        }
-    }
-    const std::vector<std::vector<char>> all = demTestCommunicator->allGather(mine);
-    for (const std::vector<char>& b : all)
-    {
-        CHECK(b == all[0]);
+        CHECK(owned[1] < 0.75*owned[0]);
     }
     // Determinism: the same number of ranks, the same sample
-    CHECK(sameState(w, w2));
-    CHECK(r.porosity == r2.porosity);
-    if (ranks == 1)
+    const WorldState g = w.gatherState();
     {
-        // One rank steps as the serial World does
-        CHECK(sameState(w, serial));
+        World a(gp.contact, gp.bond, gp.integration), b(a);
+        a.restore(w.gatherState());
+        b.restore(w2.gatherState());
+        CHECK(sameState(a, b));
+    }
+    CHECK(r.porosity == r2.porosity);
+    CHECK(r.nBonds == g.bonds.size());
+    // The bonds are those a serial world of these particles makes by ids,
+    // bit for bit: the same pairs, geometry and strengths
+    {
+        const std::vector<models::Bond> expected = bondedByIds(g, gp);
+        CHECK(sameBytes(g.bonds, expected));
+        std::size_t nStrengthsEqual = 0;
+        const WorldState gs = World::inIdOrder(serial.state());
+        for (std::size_t k = 0; k < std::min(expected.size(), gs.bonds.size()); ++k)
+        {
+            nStrengthsEqual += expected[k].sigmaC == gs.bonds[k].sigmaC;
+        }
+        if (ranks == 1)
+        {
+            // One rank steps as the serial World does: the same particles
+            // and pairs bonded, the strengths drawn otherwise (by ids)
+            const WorldState gs = World::inIdOrder(serial.state());
+            CHECK(sameBytes(g.particles.x, gs.particles.x));
+            CHECK(sameBytes(g.particles.radius, gs.particles.radius));
+            REQUIRE(g.bonds.size() == gs.bonds.size());
+            bool samePairs = true;
+            for (std::size_t k = 0; k < g.bonds.size(); ++k)
+            {
+                const models::Bond& x = g.bonds[k];
+                const models::Bond& y = gs.bonds[k];
+                samePairs = samePairs && x.i == y.i && x.j == y.j
+                    && x.knA == y.knA && x.ksJ == y.ksJ && x.invArea == y.invArea;
+            }
+            CHECK(samePairs);
+            // strengths of sd 1 MPa: no two draws alike
+            CHECK(nStrengthsEqual == 0);
+        }
     }
 
     // The serial tests' physics, with their bounds (testGenesis.cpp)
@@ -1278,9 +1428,9 @@ TEST_CASE("decomposed: genesis over the ranks gives the same sample on every"
     CHECK(r.nParticles + r.nDeleted == r.nPacked);
     CHECK(r.nPacked == rs.nPacked);     // the same radii
     std::size_t inHole = 0;
-    for (std::size_t i = 0; i < w.particles().size(); ++i)
+    for (std::size_t i = 0; i < g.particles.size(); ++i)
     {
-        const Particles& P = w.particles();
+        const Particles& P = g.particles;
         inHole += axisDistance(gp.borehole, P.x[i]) < gp.borehole.radius + P.radius[i];
     }
     CHECK(inHole == 0);

@@ -657,32 +657,76 @@ World generateSample
     Packing sample;
     wallBox(w, sample.lo, sample.hi);
     checkBorehole(params.borehole, sample.lo, sample.hi);
+    const auto inHole = [&](const Vec3& x, double r)
     {
-        // Decomposed: the installed sample gathered on every rank, which then
-        // cuts and bonds the whole of it as a serial run does
-        Particles gathered;
-        if (comm)
+        return params.borehole.enabled
+            && axisDistance(params.borehole, x) < params.borehole.radius + r;
+    };
+    // Decomposed: each rank cuts its own particles and keeps them, the
+    // sample's part on it, with the ids a serial run gives the survivors
+    // (their order by id); the bonded sample is decomposed over the same
+    // boxes, and no rank holds the whole of it
+    std::vector<std::int64_t> sampleIds;
+    Decomposition boxes;
+    double shell = 0.0;
+    if (comm)
+    {
+        const Particles& P = w.particles();
+        std::vector<std::int64_t> mine;
+        for (std::size_t i = 0; i < w.nOwned(); ++i)
         {
-            gathered = w.gatherParticles();
+            if (inHole(P.x[i], P.radius[i]))
+            {
+                mine.push_back(P.id[i]);
+            }
         }
-        const Particles& P = comm ? gathered : w.particles();
-        std::vector<std::int32_t> index(P.size());
-        if (comm)
+        std::vector<char> bytes
+        (
+            (const char*)mine.data(),
+            (const char*)(mine.data() + mine.size())
+        );
+        std::vector<std::int64_t> deleted;
+        for (const std::vector<char>& b : comm->allGather(bytes))
         {
-            std::iota(index.begin(), index.end(), 0);   // in id order
+            const auto* id = (const std::int64_t*)b.data();
+            deleted.insert(deleted.end(), id, id + b.size()/sizeof(std::int64_t));
         }
-        else
+        std::sort(deleted.begin(), deleted.end());
+        report.nDeleted = deleted.size();
+        double range[2] =
         {
-            index = indexById(w);
-        }
-        for (const std::int32_t i : index)
+            -std::numeric_limits<double>::infinity(),
+            -std::numeric_limits<double>::infinity()
+        };
+        for (std::size_t i = 0; i < w.nOwned(); ++i)
         {
-            if
+            if (inHole(P.x[i], P.radius[i]))
+            {
+                continue;
+            }
+            sample.x.push_back(P.x[i]);
+            sample.radius.push_back(P.radius[i]);
+            const auto below = std::lower_bound
             (
-                params.borehole.enabled
-             && axisDistance(params.borehole, P.x[i])
-              < params.borehole.radius + P.radius[i]
-            )
+                deleted.begin(), deleted.end(), P.id[i]
+            ) - deleted.begin();
+            sampleIds.push_back(P.id[i] - std::int64_t(below));
+            range[0] = std::max(range[0], -P.radius[i]);
+            range[1] = std::max(range[1], P.radius[i]);
+        }
+        w.maxOverRanks(range, 2);
+        boxes = w.decomposition();
+        shell = World::defaultGhostShell
+        (
+            -range[0], range[1], params.integration, params.bond
+        );
+    }
+    else
+    {
+        const Particles& P = w.particles();
+        for (const std::int32_t i : indexById(w))
+        {
+            if (inHole(P.x[i], P.radius[i]))
             {
                 ++report.nDeleted;
                 continue;
@@ -691,11 +735,13 @@ World generateSample
             sample.radius.push_back(P.radius[i]);
         }
     }
+    double nSample = double(sample.x.size());
+    w.sumOverRanks(&nSample, 1);
     // The installation's world (its lists and history, and on every rank
     // its part) is done with: give its memory back before the bonded
     // sample is built beside it
     w = World(params.contact, params.bond, params.integration, params.seed);
-    if (sample.x.empty())
+    if (nSample == 0)
     {
         throw std::invalid_argument
         (
@@ -717,13 +763,21 @@ World generateSample
             );
         }
     }
+    sample.x = std::vector<Vec3>();
+    sample.radius = std::vector<double>();
+    if (comm)
+    {
+        out.decomposeParts(comm, boxes, shell, sampleIds);
+    }
     out.initialise();
-    report.nBonds = out.bondContacts();
+    // Serial: the strengths in the pair list's order from the seed;
+    // decomposed: by the pairs' ids (World::BondDraw)
+    out.bondContacts();
     out.initialise();
 
     // ---- report ----------------------------------------------------------------
     const Particles& P = out.particles();
-    report.nParticles = P.size();
+    report.nParticles = std::size_t(nSample);
     report.lo = sample.lo;
     report.hi = sample.hi;
     const Vec3 span = sample.hi - sample.lo;
@@ -733,16 +787,20 @@ World generateSample
         report.holeVolume = pi*params.borehole.radius*params.borehole.radius
                            *span[int(params.borehole.axis)];
     }
-    for (const double r : P.radius)
+    for (std::size_t i = 0; i < out.nOwned(); ++i)
     {
+        const double r = P.radius[i];
         report.particleVolume += 4.0/3.0*pi*r*r*r;
     }
+    double nContacts = double(out.nContacts());
+    out.sumOverRanks(&report.particleVolume, 1);
+    out.sumOverRanks(&nContacts, 1);
     report.porosity =
         1.0 - report.particleVolume/(report.boxVolume - report.holeVolume);
-    report.nContacts = out.nContacts();
-    report.nBonds = out.nBonds();
-    report.coordination = 2.0*double(report.nContacts)/double(P.size());
-    report.bondsPerParticle = 2.0*double(report.nBonds)/double(P.size());
+    report.nContacts = std::size_t(nContacts);
+    report.nBonds = out.nBondsTotal();
+    report.coordination = 2.0*double(report.nContacts)/nSample;
+    report.bondsPerParticle = 2.0*double(report.nBonds)/nSample;
     report.nFloatingFinal = countFloating(out, nf);
     report.totalSeconds = secondsSince(t0);
 

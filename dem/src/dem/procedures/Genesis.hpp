@@ -47,9 +47,12 @@
 // Decomposed (a communicator given): stages 1-3 step over the ranks, each
 // rank its box's particles and a ghost shell that holds the largest grown
 // floater's neighbours; the floaters are counted over every copy's
-// contacts and grown by their owners. Stages 4-5 run on the gathered
-// installed sample, the same on every rank (bonding draws the strengths
-// in the serial order, which a decomposed bonding could not keep).
+// contacts and grown by their owners. Stages 4-5 run decomposed too: each
+// rank cuts the hole from its own particles, and the bonded sample is
+// decomposed over the installation's boxes (World::decomposeParts), each
+// bond's strengths drawn by its particles' ids (World::BondDraw::byIds)
+// where a serial genesis draws them in the pair list's order: no rank
+// holds the whole sample.
 #pragma once
 
 #include "dem/procedures/Packing.hpp"
@@ -193,12 +196,15 @@ double axisDistance(const BoreholeParameters& hole, const Vec3& x);
 //  comm (collective: every rank calls it with the same parameters):
 //  stages 1-3, the packing's growth, the installation and the floater
 //  rounds, step decomposed over its ranks (Decomposition::grid's boxes);
-//  the installed sample is then gathered, and every rank cuts the hole,
-//  bonds and returns the same whole (serial) World, to write or to
-//  decompose. The same parameters and number of ranks give the same
-//  sample bit for bit; another number of ranks gives another sample of
-//  the same statistics (the stepping's round-off differs, and a packing
-//  is chaotic).
+//  each rank then cuts the hole from its own particles, and the World
+//  returned is the bonded sample decomposed over the same boxes (its
+//  particles numbered as a serial run numbers the survivors, in id
+//  order; strengths drawn by ids), to write (io::writeState, collective)
+//  or to step. The same parameters and number of ranks give the same
+//  sample bit for bit; one rank gives the serial sample's particles and
+//  bonds with other strengths (by ids); another number of ranks gives
+//  another sample of the same statistics (the stepping's round-off
+//  differs, and a packing is chaotic).
 World generateSample
 (
     const GenesisParameters& params,
