@@ -331,8 +331,9 @@ public:
     //  every rank wrote, each rank's own particles in turn) as a serial
     //  World keeps it: particles in id order, every list in those indices,
     //  oriented and sorted, each pair linked to its bond (what
-    //  gatherState() gives). Throws std::invalid_argument on an index out
-    //  of range.
+    //  gatherState() gives), marked unsorted (a World restored from it
+    //  re-sorts its particles in space at the first rebuild). Throws
+    //  std::invalid_argument on an index out of range.
     static WorldState inIdOrder(WorldState&& state);
     //- Collective: become this rank's part of a decomposed world, as
     //  statePart() gave it on this rank of as many ranks (part.state: its

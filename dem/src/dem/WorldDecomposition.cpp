@@ -1117,6 +1117,7 @@ WorldState World::gatherState() const
     }
     s = inIdOrder(std::move(s));
     fillReplicated(s, s.counters.nBonds);
+    s.counters.sorted = false;   // as inIdOrder's
     return s;
 }
 
@@ -1224,8 +1225,10 @@ WorldState World::inIdOrder(WorldState&& s)
     list.assign(std::move(s.pairs), std::move(s.rolling));
     list.renumber(identity);
 
-    // Each pair's link to its bond row, as the step keeps them
-    std::vector<Pair> linked = list.rows();
+    // Each pair's link to its bond row, as the step keeps them. The
+    // lists are moved out of their stores, not copied: this runs on a
+    // whole file's state, or on a rank's part of it, at its largest
+    std::vector<Pair>& linked = list.rows();
     {
         const std::vector<models::Bond>& b = store.rows();
         std::size_t r = 0;
@@ -1249,10 +1252,11 @@ WorldState World::inIdOrder(WorldState&& s)
         }
     }
     s.pairs = std::move(linked);
-    s.rolling = list.rolling();
-    s.bonds = store.rows();
-    s.faces = store.faces();
-    s.elements = store.elements();
+    s.rolling = std::move(list.rolling());
+    s.counters.nBonds = store.nIntact();
+    s.bonds = std::move(store.rows());
+    s.faces = std::move(store.faces());
+    s.elements = std::move(store.elements());
     for (WallPair& c : s.wallPairs)
     {
         c.p = newIndex[std::size_t(c.p)];
@@ -1265,7 +1269,10 @@ WorldState World::inIdOrder(WorldState&& s)
             return a.p != b.p ? a.p < b.p : a.wall < b.wall;
         }
     );
-    s.counters.nBonds = store.nIntact();
+    // Ids follow the packing's order, not space: a World restored in id
+    // order re-sorts (Morton) at its first rebuild, or it would step with
+    // neighbours scattered over memory until the re-sort interval
+    s.counters.sorted = false;
     return std::move(s);
 }
 
