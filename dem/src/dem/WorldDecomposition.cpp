@@ -270,35 +270,7 @@ void World::decompose
 {
     // The particles' bounding box, widened by the largest radius (so that
     // a flat layer has a width)
-    Decomposition d;
-    d.cells = cells;
-    const std::size_t n = p_.size();
-    if (balanced && cells[0] > 0 && cells[1] > 0 && cells[2] > 0)
-    {
-        for (int a = 0; a < 3; ++a)
-        {
-            std::vector<double> xa(n);
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                xa[i] = p_.x[i][a];
-            }
-            d.cuts[std::size_t(a)] = Decomposition::balancedCuts(std::move(xa), cells[a]);
-        }
-    }
-    if (n)
-    {
-        d.lo = d.hi = p_.x[0];
-        double rMax = p_.radius[0];
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            const Vec3& x = p_.x[i];
-            d.lo = Vec3{std::min(d.lo.x, x.x), std::min(d.lo.y, x.y), std::min(d.lo.z, x.z)};
-            d.hi = Vec3{std::max(d.hi.x, x.x), std::max(d.hi.y, x.y), std::max(d.hi.z, x.z)};
-            rMax = std::max(rMax, p_.radius[i]);
-        }
-        d.lo -= Vec3{rMax, rMax, rMax};
-        d.hi += Vec3{rMax, rMax, rMax};
-    }
+    const Decomposition d = Decomposition::around(p_.x, p_.radius, cells, balanced);
     decompose(std::move(comm), d, shell);
 }
 

@@ -164,6 +164,51 @@ struct Decomposition
         }
         return cuts;
     }
+
+    //- The grid of cells over the bounding box of the spheres (x, radius)
+    //  widened by the largest radius (so that a flat layer has a width),
+    //  with balanced: the planes at the centres' quantiles (balancedCuts).
+    //  What World::decompose(comm, cells, shell, balanced) takes from a
+    //  whole world's particles, for a caller that builds only its part.
+    static Decomposition around
+    (
+        const std::vector<Vec3>& x,
+        const std::vector<double>& radius,
+        const std::array<int, 3>& cells,
+        bool balanced
+    )
+    {
+        Decomposition d;
+        d.cells = cells;
+        const std::size_t n = x.size();
+        if (balanced && cells[0] > 0 && cells[1] > 0 && cells[2] > 0)
+        {
+            for (int a = 0; a < 3; ++a)
+            {
+                std::vector<double> xa(n);
+                for (std::size_t i = 0; i < n; ++i)
+                {
+                    xa[i] = x[i][a];
+                }
+                d.cuts[std::size_t(a)] = balancedCuts(std::move(xa), cells[a]);
+            }
+        }
+        if (n)
+        {
+            d.lo = d.hi = x[0];
+            double rMax = radius[0];
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const Vec3& c = x[i];
+                d.lo = Vec3{std::min(d.lo.x, c.x), std::min(d.lo.y, c.y), std::min(d.lo.z, c.z)};
+                d.hi = Vec3{std::max(d.hi.x, c.x), std::max(d.hi.y, c.y), std::max(d.hi.z, c.z)};
+                rMax = std::max(rMax, radius[i]);
+            }
+            d.lo -= Vec3{rMax, rMax, rMax};
+            d.hi += Vec3{rMax, rMax, rMax};
+        }
+        return d;
+    }
 };
 
 } // namespace dem

@@ -387,7 +387,35 @@ World generateSample
     // slowest one's step; the end state does not depend on the masses
     installIntegration.densityScaling = true;
     World w(installContact, params.bond, installIntegration, params.seed);
-    addPacking(w, pk, params.packing.density, 0.0);
+    // Decomposed: each rank builds its box's particles only, over the boxes
+    // a whole world of them would take (Decomposition::around)
+    Decomposition installBoxes;
+    std::vector<std::int64_t> installIds;
+    if (comm)
+    {
+        installBoxes = Decomposition::around
+        (
+            pk.x, pk.radius, Decomposition::grid(comm->size(), pk.hi - pk.lo),
+            true
+        );
+        Packing part;
+        part.lo = pk.lo;
+        part.hi = pk.hi;
+        for (std::size_t k = 0; k < pk.x.size(); ++k)
+        {
+            if (installBoxes.owner(pk.x[k]) == comm->rank())
+            {
+                part.x.push_back(pk.x[k]);
+                part.radius.push_back(pk.radius[k]);
+                installIds.push_back(std::int64_t(k));
+            }
+        }
+        addPacking(w, part, params.packing.density, 0.0);
+    }
+    else
+    {
+        addPacking(w, pk, params.packing.density, 0.0);
+    }
     const bool series =
         params.contact.stiffness == ContactParameters::Stiffness::series;
     if (series)
@@ -423,11 +451,7 @@ World generateSample
         const double shell = 2.0*rGrown + skin
             + params.floaters.growthStep*rGrown
             + std::max(0.0, params.bond.gapTolerance);
-        w.decompose
-        (
-            comm, Decomposition::grid(comm->size(), pk.hi - pk.lo), shell,
-            true
-        );
+        w.decomposeParts(comm, installBoxes, shell, installIds);
         os << "decomposed: " << comm->size() << " ranks, ghost shell "
            << shell << " m";
         flush();

@@ -184,6 +184,16 @@ Packing packBox
     World world(contact, bond, integ, params.seed);
 
     const double s0 = 0.5;
+    const int nStage = 6;
+    const auto scale = [&](int stage)
+    {
+        return std::min(1.0, s0 + (1.0 - s0)*double(stage)/nStage);
+    };
+    // Every centre is drawn on every rank (one sequence); decomposed, each
+    // rank then builds only the particles of its box, with their radii of
+    // the first growth, as the whole world decomposed after it would
+    // hold them (the boxes those of its centres and first-growth radii)
+    std::vector<Vec3> centres(n);
     for (std::size_t k = 0; k < n; ++k)
     {
         const double r = pk.radius[k];
@@ -208,14 +218,48 @@ Packing packBox
                 std::min(std::max(drawn[k].z, pk.lo.z + rs), pk.hi.z - rs)
             };
         }
-        const double rho = params.density*(params.rMin/r)*(params.rMin/r);
-        world.addParticle(x, rs, rho);
+        centres[k] = x;
     }
+    const auto add = [&](std::size_t k)
+    {
+        const double r = pk.radius[k];
+        const double rho = params.density*(params.rMin/r)*(params.rMin/r);
+        return world.addParticle(centres[k], s0*r, rho);
+    };
+    Decomposition boxes;
+    std::vector<std::int64_t> ids;
+    if (comm)
+    {
+        std::vector<double> r1(n);
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            r1[k] = scale(1)*pk.radius[k];
+        }
+        boxes = Decomposition::around
+        (
+            centres, r1, Decomposition::grid(comm->size(), pk.hi - pk.lo), true
+        );
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            if (boxes.owner(centres[k]) == comm->rank())
+            {
+                world.setRadius(add(k), r1[k]);
+                ids.push_back(std::int64_t(k));
+            }
+        }
+    }
+    else
+    {
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            add(k);
+        }
+    }
+    std::vector<Vec3>().swap(centres);
     addPacking(world, Packing{{}, {}, pk.lo, pk.hi, 0.0, 0}, 1.0, 0.0);
-    const int nStage = 6;
     const auto grow = [&](int stage)
     {
-        const double s = std::min(1.0, s0 + (1.0 - s0)*double(stage)/nStage);
+        const double s = scale(stage);
         const Particles& P = world.particles();
         for (std::size_t i = 0; i < world.nOwned(); ++i)
         {
@@ -224,7 +268,6 @@ Packing packBox
             world.setRadius(std::int32_t(i), s*pk.radius[std::size_t(P.id[i])]);
         }
     };
-    grow(1);
     if (comm)
     {
         // Decomposed after the first growth, so that its Morton order (by
@@ -233,11 +276,11 @@ Packing packBox
         // is smaller while they are small)
         const auto rr = std::minmax_element(pk.radius.begin(), pk.radius.end());
         const double shell = 2.0*(*rr.second) + 0.5*(*rr.first);
-        world.decompose
-        (
-            comm, Decomposition::grid(comm->size(), pk.hi - pk.lo), shell,
-            true
-        );
+        world.decomposeParts(comm, boxes, shell, ids);
+    }
+    else
+    {
+        grow(1);
     }
     for (int stage = 1; stage <= nStage + 2; ++stage)
     {
@@ -248,16 +291,36 @@ Packing packBox
         world.run(std::uint64_t(params.relaxSteps));
     }
 
-    Particles gathered;
+    // Every centre by id on every rank (decomposed: each rank's own, all
+    // gathered, 32 bytes a particle)
+    pk.x.assign(n, Vec3{0, 0, 0});
+    const Particles& P = world.particles();
     if (comm)
     {
-        gathered = world.gatherParticles();
+        std::vector<char> mine;
+        mine.reserve(world.nOwned()*(sizeof(std::int64_t) + sizeof(Vec3)));
+        ByteWriter w(mine);
+        for (std::size_t i = 0; i < world.nOwned(); ++i)
+        {
+            w.put(P.id[i]);
+            w.put(P.x[i]);
+        }
+        for (const std::vector<char>& b : comm->allGather(mine))
+        {
+            ByteReader r(b);
+            while (!r.done())
+            {
+                const auto id = r.get<std::int64_t>();
+                pk.x[std::size_t(id)] = r.get<Vec3>();
+            }
+        }
     }
-    const Particles& P = comm ? gathered : world.particles();
-    pk.x.assign(n, Vec3{0, 0, 0});
-    for (std::size_t i = 0; i < n; ++i)
+    else
     {
-        pk.x[std::size_t(P.id[i])] = P.x[i];
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            pk.x[std::size_t(P.id[i])] = P.x[i];
+        }
     }
     pk.porosity = 1.0 - vp/(span.x*span.y*span.z);
     return pk;

@@ -80,8 +80,9 @@ struct Packing
 //  [factor rMin, factor rMax]), then the box packing.
 //  comm (collective, every rank with the same parameters): the growth
 //  stages step decomposed over its ranks (the boxes of
-//  Decomposition::grid, planes at the centres' quantiles),
-//  and the packing is gathered on every rank. Deterministic for a given
+//  Decomposition::grid, planes at the centres' quantiles), each rank
+//  building only its box's particles, and the packing (centres and radii,
+//  32 bytes a particle) is gathered on every rank. Deterministic for a given
 //  number of ranks; a number of ranks other than the serial run's packs
 //  the same radii in another round-off, so into other positions.
 Packing packBox
