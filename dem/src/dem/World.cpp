@@ -322,20 +322,12 @@ std::size_t World::bondContacts(BondDraw draw)
     }
     maxOverRanks(range, 2);
     const double rMin = -range[0], rMax = range[1];
-    if (p_.size() == 0)
-    {
-        std::size_t none = 0;
-        if (comm_)
-        {
-            // the others' count, collectively
-            std::uint64_t n = 0;
-            comm_->sum(&n, 1);
-            none = std::size_t(n);
-        }
-        return none;
-    }
     // Search with a cutoff just beyond the tolerance, then test exactly
-    search_.build(p_.x, p_.radius, tol + 1e-9*rMin, keys);
+    // (decomposed, a rank without particles makes none, collectively)
+    if (!p_.x.empty())
+    {
+        search_.build(p_.x, p_.radius, tol + 1e-9*rMin, keys);
+    }
 
     std::vector<models::Bond> made;
     std::vector<models::FlatJointFace> faces;
@@ -390,12 +382,11 @@ std::size_t World::bondContacts(BondDraw draw)
         {
             continue;
         }
-        Random own
-        (
-            byIds
-          ? Random::mix(Random::mix(base ^ std::uint64_t(p_.id[a])) ^ std::uint64_t(p_.id[b]))
-          : 0
-        );
+        Random own;
+        if (byIds)
+        {
+            own.reseed(Random::mix(Random::mix(base ^ std::uint64_t(p_.id[a])) ^ std::uint64_t(p_.id[b])));
+        }
         Random& rng = byIds ? own : random_;
         models::Bond bd{};
         bd.i = a;

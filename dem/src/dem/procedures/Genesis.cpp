@@ -692,7 +692,6 @@ World generateSample
     // boxes, and no rank holds the whole of it
     std::vector<std::int64_t> sampleIds;
     Decomposition boxes;
-    double shell = 0.0;
     if (comm)
     {
         const Particles& P = w.particles();
@@ -717,11 +716,6 @@ World generateSample
         }
         std::sort(deleted.begin(), deleted.end());
         report.nDeleted = deleted.size();
-        double range[2] =
-        {
-            -std::numeric_limits<double>::infinity(),
-            -std::numeric_limits<double>::infinity()
-        };
         for (std::size_t i = 0; i < w.nOwned(); ++i)
         {
             if (inHole(P.x[i], P.radius[i]))
@@ -735,15 +729,8 @@ World generateSample
                 deleted.begin(), deleted.end(), P.id[i]
             ) - deleted.begin();
             sampleIds.push_back(P.id[i] - std::int64_t(below));
-            range[0] = std::max(range[0], -P.radius[i]);
-            range[1] = std::max(range[1], P.radius[i]);
         }
-        w.maxOverRanks(range, 2);
         boxes = w.decomposition();
-        shell = World::defaultGhostShell
-        (
-            -range[0], range[1], params.integration, params.bond
-        );
     }
     else
     {
@@ -791,7 +778,8 @@ World generateSample
     sample.radius = std::vector<double>();
     if (comm)
     {
-        out.decomposeParts(comm, boxes, shell, sampleIds);
+        // the default shell: the whole sample's 2 rMax + skin + gapTolerance
+        out.decomposeParts(comm, boxes, 0.0, sampleIds);
     }
     out.initialise();
     // Serial: the strengths in the pair list's order from the seed;
