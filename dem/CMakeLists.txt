@@ -21,6 +21,7 @@ add_library(dem SHARED
     src/dem/PairList.cpp
     src/dem/kernels/Integration.cpp
     src/dem/kernels/PairForces.cpp
+    src/dem/kernels/PairForcesLanes.cpp
     src/dem/kernels/TimeStep.cpp
     src/dem/kernels/WallForces.cpp
     src/dem/procedures/Packing.cpp

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <cfenv>
 #include <cstdio>
 #include <cmath>
 #include <cstring>
@@ -35,10 +36,14 @@ Packing smallBox(std::uint64_t seed)
 World bondedBox
 (
     const Packing& pk, std::uint64_t seed, double strength = 1e12,
-    double spread = 0.0
+    double spread = 0.0,
+    ContactParameters::Stiffness stiffness =
+        ContactParameters::Stiffness::modulus,
+    bool bond = true
 )
 {
     ContactParameters cp;
+    cp.stiffness = stiffness;
     cp.modulus = 1e8;
     cp.stiffnessRatio = 2.5;
     cp.friction = 0.5;
@@ -53,7 +58,10 @@ World bondedBox
     IntegrationParameters ip;
     World world(cp, bp, ip, seed);
     addPacking(world, pk, 2600, 0.0);
-    world.bondContacts();
+    if (bond)
+    {
+        world.bondContacts();
+    }
     return world;
 }
 }
@@ -541,26 +549,121 @@ TEST_CASE("named mutators: each changes what it names and no more",
 }
 
 
+namespace
+{
+bool sameBits(const Vec3& a, const Vec3& b)
+{
+    return a.x == b.x && a.y == b.y && a.z == b.z
+        && std::signbit(a.x) == std::signbit(b.x)
+        && std::signbit(a.y) == std::signbit(b.y)
+        && std::signbit(a.z) == std::signbit(b.z);
+}
+
+//- Every particle, pair, bond and break of two worlds, bit for bit
+//  (signed zeros included); the count of rows that differ
+std::size_t bitDifferences(const World& a, const World& b)
+{
+    std::size_t differ = 0;
+    const Particles& P = a.particles();
+    const Particles& Q = b.particles();
+    REQUIRE(P.size() == Q.size());
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        differ += !(sameBits(P.x[i], Q.x[i]) && sameBits(P.v[i], Q.v[i])
+            && sameBits(P.w[i], Q.w[i]) && sameBits(P.f[i], Q.f[i])
+            && sameBits(P.m[i], Q.m[i]));
+    }
+    REQUIRE(a.pairs().size() == b.pairs().size());
+    for (std::size_t q = 0; q < a.pairs().size(); ++q)
+    {
+        const Pair& c = a.pairs()[q];
+        const Pair& d = b.pairs()[q];
+        differ += !(c.i == d.i && c.j == d.j && c.bond == d.bond
+            && sameBits(c.fs, d.fs));
+    }
+    REQUIRE(a.bonds().size() == b.bonds().size());
+    for (std::size_t k = 0; k < a.bonds().size(); ++k)
+    {
+        const models::Bond& c = a.bonds()[k];
+        const models::Bond& d = b.bonds()[k];
+        differ += !(c.alive == d.alive && sameBits(c.fs, d.fs)
+            && sameBits(c.ms, d.ms) && c.fn == d.fn && c.mn == d.mn);
+    }
+    REQUIRE(a.breaks().size() == b.breaks().size());
+    for (std::size_t k = 0; k < a.breaks().size(); ++k)
+    {
+        const BreakEvent& e = a.breaks()[k];
+        const BreakEvent& g = b.breaks()[k];
+        differ += !(e.time == g.time && e.idA == g.idA && e.idB == g.idB
+            && e.mode == g.mode && sameBits(e.centre, g.centre)
+            && sameBits(e.normal, g.normal));
+    }
+    for (std::size_t k = 0; k < a.walls().size(); ++k)
+    {
+        differ += !(a.walls()[k].stress == b.walls()[k].stress
+            && sameBits(a.walls()[k].point, b.walls()[k].point));
+    }
+    return differ;
+}
+}
+
 TEST_CASE("the pair loop's AVX2 code gives the generic code's results bit "
           "for bit", "[unit][determinism]")
 {
-    // A servo-confined bonded box whose bonds break (weak strengths) through
-    // both compilations of the pair loop: no fused multiply-add and no
-    // reassociation, so the same operations round alike
+    // Servo-confined boxes through both codes of the pair loop: where the
+    // CPU has AVX2, the plain model's pairs in four lanes
+    // (PairForcesLanes.hpp), flat joints and rolling resistance the loop
+    // compiled for AVX2. No fused multiply-add and no reassociation in
+    // either, so the same operations round alike, and each lane takes the
+    // branch the scalar code takes. The cases: bonds that break (weak
+    // strengths, tension and shear), both stiffness modes, and an unbonded
+    // box whose contacts slide (Coulomb's limit) and open and close; with
+    // division by zero, invalid operations and overflow trapped.
     const kernels::PairLoopCode initial = kernels::pairLoopCode();
     const Packing packing = smallBox(12);
-    auto runWith = [&packing](kernels::PairLoopCode code)
+    enum class Box { breaking, series, sliding };
+    auto runWith = [&packing](kernels::PairLoopCode code, Box box)
     {
         REQUIRE(kernels::setPairLoopCode(code));
-        World world = bondedBox(packing, 12, 3e5, 1e5);
+        World world = bondedBox
+        (
+            packing, 12, 3e5, 1e5,
+            box == Box::series
+          ? ContactParameters::Stiffness::series
+          : ContactParameters::Stiffness::modulus,
+            box != Box::sliding
+        );
+        if (box == Box::series)
+        {
+            const Particles& P = world.particles();
+            for (std::size_t i = 0; i < P.size(); ++i)
+            {
+                // Per-particle stiffnesses with a spread (about 4 R Ec)
+                const double k = 2.0e5*(1.0 + 0.5*double(P.id[i] % 7)/7.0);
+                world.setParticleStiffness(std::int32_t(i), k, k/2.5);
+            }
+        }
         for (std::size_t k = 0; k < world.walls().size(); ++k)
         {
             Wall& W = world.wall(k);
             W.motion = Wall::Motion::servo;
-            W.targetStress = 1e6;
+            W.targetStress = box == Box::sliding ? 3e5 : 1e6;
             W.maxSpeed = 0.05;
         }
+        if (box == Box::sliding)
+        {
+            // The top platen driven in: the packing rearranges, its
+            // contacts slide
+            world.wall(BoxWall::zMax).motion = Wall::Motion::velocity;
+            world.wall(BoxWall::zMax).velocity = {0, 0, -0.02};
+        }
+        // Under OpenFOAM's floating-point traps (FOAM_SIGFPE): a lane
+        // whose result is dropped must not divide by zero either
+        const int before = fegetexcept();
+        feenableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
         world.run(1000);
+        fedisableexcept(FE_ALL_EXCEPT);
+        feenableexcept(before);
         return world;
     };
     if (!kernels::setPairLoopCode(kernels::PairLoopCode::avx2))
@@ -569,25 +672,19 @@ TEST_CASE("the pair loop's AVX2 code gives the generic code's results bit "
         CHECK(kernels::pairLoopCode() == kernels::PairLoopCode::generic);
         return;
     }
-    const World generic = runWith(kernels::PairLoopCode::generic);
-    const World avx2 = runWith(kernels::PairLoopCode::avx2);
+    for (Box box : {Box::breaking, Box::series, Box::sliding})
+    {
+        const World generic = runWith(kernels::PairLoopCode::generic, box);
+        const World avx2 = runWith(kernels::PairLoopCode::avx2, box);
+        std::printf("AVX2 against generic (box %d): %zu breaks, %zu; "
+            "%zu pairs, %zu bonds intact\n", int(box),
+            generic.breaks().size(), avx2.breaks().size(),
+            generic.pairs().size(), generic.nBonds());
+        if (box != Box::sliding)
+        {
+            CHECK(generic.breaks().size() > 10);
+        }
+        CHECK(bitDifferences(generic, avx2) == 0);
+    }
     REQUIRE(kernels::setPairLoopCode(initial));
-    std::printf("AVX2 against generic: %zu breaks, %zu\n",
-        generic.breaks().size(), avx2.breaks().size());
-    CHECK(generic.breaks().size() > 10);
-    CHECK(avx2.breaks().size() == generic.breaks().size());
-    for (std::size_t k = 0; k < generic.walls().size(); ++k)
-    {
-        CHECK(avx2.walls()[k].stress == generic.walls()[k].stress);
-    }
-    const Particles& P = generic.particles();
-    const Particles& Q = avx2.particles();
-    REQUIRE(P.size() == Q.size());
-    std::size_t same = 0;
-    for (std::size_t i = 0; i < P.size(); ++i)
-    {
-        same += P.x[i].x == Q.x[i].x && P.x[i].y == Q.x[i].y
-            && P.x[i].z == Q.x[i].z && P.w[i].x == Q.w[i].x;
-    }
-    CHECK(same == P.size());
 }

@@ -1,4 +1,5 @@
 #include "dem/kernels/PairForces.hpp"
+#include "dem/kernels/PairForcesLanes.hpp"
 #include "dem/models/ContactKinematics.hpp"
 #include "dem/models/LinearContact.hpp"
 
@@ -281,6 +282,14 @@ std::size_t pairForces
 #ifdef DEM_PAIR_LOOP_AVX2
     if (code() == PairLoopCode::avx2)
     {
+        if (!withRolling && bonds.nElements() == 0 && pairLanesCompiled())
+        {
+            return pairForcesLanes
+            (
+                p, pairs, bonds, stiffness, contact, momentFactor, dt, time,
+                eventPressure, breaks
+            );
+        }
         return withRolling
           ? pairLoopAvx2<true>
             (

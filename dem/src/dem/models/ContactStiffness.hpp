@@ -70,6 +70,12 @@ public:
 
     bool series() const { return series_; }
 
+    //- Ec [Pa] (modulus mode)
+    double modulus() const { return modulus_; }
+
+    //- 1/(kn/ks), the factor of the force kernel's pairs (modulus mode)
+    double shearPerNormal() const { return ksPerKn_; }
+
     //- Particle-particle contact of i and j
     template<ShearRatio Ratio = ShearRatio::multiply>
     Stiffness pair(std::int32_t i, std::int32_t j) const
