@@ -1,4 +1,5 @@
 #include "dem/BondStore.hpp"
+#include "dem/Permute.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -273,9 +274,13 @@ void BondStore::renumber(const std::vector<std::int32_t>& newIndex)
             mirror(b, ne ? elements_.data() + r*ne : nullptr);
         }
     }
+    if (pairSorted(rows_))
+    {
+        return;
+    }
     if (!ne)
     {
-        std::sort(rows_.begin(), rows_.end(), byPair);
+        permuteInPlace(rows_, pairOrder(rows_));
         return;
     }
     sortWithFaces();

@@ -55,33 +55,16 @@ void PairList::renumber(const std::vector<std::int32_t>& newIndex)
             }
         }
     }
+    // Pairs and their rolling moments in (i, j) order (keys are unique)
+    if (pairSorted(rows_))
+    {
+        return;
+    }
+    const std::vector<std::int32_t> order = pairOrder(rows_);
+    permuteInPlace(rows_, order);
     if (rolling)
     {
-        // Sort pairs and their rolling moments together (keys are unique)
-        std::vector<std::int32_t> byKey(rows_.size());
-        std::iota(byKey.begin(), byKey.end(), 0);
-        std::sort
-        (
-            byKey.begin(), byKey.end(),
-            [this](std::int32_t a, std::int32_t b)
-            {
-                return pairKey(rows_[a].i, rows_[a].j)
-                     < pairKey(rows_[b].i, rows_[b].j);
-            }
-        );
-        permute(rows_, byKey);
-        permute(rolling_, byKey);
-    }
-    else
-    {
-        std::sort
-        (
-            rows_.begin(), rows_.end(),
-            [](const Pair& a, const Pair& b)
-            {
-                return pairKey(a.i, a.j) < pairKey(b.i, b.j);
-            }
-        );
+        permuteInPlace(rolling_, order);
     }
 }
 

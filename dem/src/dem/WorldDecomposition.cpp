@@ -20,6 +20,7 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 
 namespace dem
@@ -682,42 +683,65 @@ void World::redistribute(bool replicated)
           + " s: decompose with a wider shell"
         );
     };
-    const auto mine = [&](std::int64_t a, std::int64_t b)
+    // The new index of each old one (-1: gone), looked up once per
+    // particle rather than three times per pair and bond row
+    std::vector<std::int32_t> newOfOld(nOld);
+    for (std::size_t i = 0; i < nOld; ++i)
     {
-        const std::int32_t o = indexOfId(std::min(a, b));
+        newOfOld[i] = indexOfId(oldId[i]);
+    }
+    // A row of old indices (a, b) stays this rank's: its lower-id particle
+    // is now one of its own
+    const auto mine = [&](std::int32_t a, std::int32_t b)
+    {
+        const std::int32_t o = newOfOld[std::size_t(rowOwner(a, b))];
         return o >= 0 && std::size_t(o) < nOwned_;
     };
     std::vector<std::int32_t> identity(n);
     std::iota(identity.begin(), identity.end(), 0);
 
+    // The rows stay where they are: each list is moved out of its store,
+    // compacted in place to the rows that stay this rank's, renumbered,
+    // and the arrived rows appended (no second copy of the lists)
     {
-        const std::vector<Pair>& pr = pairs_.rows();
-        std::vector<Pair> rows;
-        std::vector<Vec3> roll;
-        rows.reserve(pr.size() + arrived.pairs.size());
-        if (rolling)
+        std::vector<Pair> rows = std::move(pairs_.rows());
+        std::vector<Vec3> roll = std::move(pairs_.rolling());
+        std::size_t kept = 0;
+        for (std::size_t q = 0; q < rows.size(); ++q)
         {
-            roll.reserve(rows.capacity());
-        }
-        for (std::size_t q = 0; q < pr.size(); ++q)
-        {
-            const std::int64_t ia = oldId[pr[q].i], ib = oldId[pr[q].j];
-            if (!mine(ia, ib))
+            Pair c = rows[q];
+            if (!mine(c.i, c.j))
             {
                 continue;
             }
-            const std::int32_t a = indexOfId(ia), b = indexOfId(ib);
+            const std::int32_t a = newOfOld[std::size_t(c.i)];
+            const std::int32_t b = newOfOld[std::size_t(c.j)];
             if (a < 0 || b < 0)
             {
-                missing(ia, ib);
+                missing(oldId[c.i], oldId[c.j]);
             }
-            Pair c = pr[q];
             c.i = a;
             c.j = b;
-            rows.push_back(c);
+            rows[kept] = c;
             if (rolling)
             {
-                roll.push_back(pairs_.rolling()[q]);
+                roll[kept] = roll[q];
+            }
+            ++kept;
+        }
+        rows.resize(kept);
+        if (rolling)
+        {
+            roll.resize(kept);
+        }
+        const std::size_t need = kept + arrived.pairs.size();
+        if (need > rows.capacity())
+        {
+            const std::size_t room = need + need/128 + 64;
+            rows.reserve(room);
+            if (rolling)
+            {
+                roll.reserve(room);
             }
         }
         for (const IdRows::PairRow& c : arrived.pairs)
@@ -742,16 +766,59 @@ void World::redistribute(bool replicated)
         pairs_.renumber(identity);
     }
     {
-        const std::vector<models::Bond>& br = bonds_.rows();
-        std::vector<models::Bond> rows;
-        std::vector<models::FlatJointFace> faces;
-        std::vector<models::ElementState> elements;
+        std::vector<models::Bond> rows = std::move(bonds_.rows());
+        std::vector<models::FlatJointFace> faces = std::move(bonds_.faces());
+        std::vector<models::ElementState> elements =
+            std::move(bonds_.elements());
         std::size_t nIntact = 0;
-        rows.reserve(br.size() + arrived.bonds.size());
+        std::size_t kept = 0;
+        for (std::size_t r = 0; r < rows.size(); ++r)
+        {
+            models::Bond c = rows[r];
+            if (!mine(c.i, c.j))
+            {
+                continue;
+            }
+            const std::int32_t a = newOfOld[std::size_t(c.i)];
+            const std::int32_t b = newOfOld[std::size_t(c.j)];
+            if (a < 0 || b < 0)
+            {
+                missing(oldId[c.i], oldId[c.j]);
+            }
+            c.i = a;
+            c.j = b;
+            nIntact += c.alive ? 1 : 0;
+            rows[kept] = c;
+            if (ne)
+            {
+                faces[kept] = faces[r];
+                std::copy
+                (
+                    elements.begin() + std::ptrdiff_t(r*ne),
+                    elements.begin() + std::ptrdiff_t((r + 1)*ne),
+                    elements.begin() + std::ptrdiff_t(kept*ne)
+                );
+            }
+            ++kept;
+        }
+        rows.resize(kept);
         if (ne)
         {
-            faces.reserve(rows.capacity());
-            elements.reserve(rows.capacity()*ne);
+            faces.resize(kept);
+            elements.resize(kept*ne);
+        }
+        // Room for the arrived rows with a little to spare: the store does
+        // not double (and fault in twice its memory) when a few bonds come
+        const std::size_t need = kept + arrived.bonds.size();
+        if (need > rows.capacity())
+        {
+            const std::size_t room = need + need/128 + 64;
+            rows.reserve(room);
+            if (ne)
+            {
+                faces.reserve(room);
+                elements.reserve(room*ne);
+            }
         }
         const auto add = [&]
         (
@@ -770,25 +837,6 @@ void World::redistribute(bool replicated)
                 elements.insert(elements.end(), e, e + ne);
             }
         };
-        for (std::size_t r = 0; r < br.size(); ++r)
-        {
-            const std::int64_t ia = oldId[br[r].i], ib = oldId[br[r].j];
-            if (!mine(ia, ib))
-            {
-                continue;
-            }
-            const std::int32_t a = indexOfId(ia), b = indexOfId(ib);
-            if (a < 0 || b < 0)
-            {
-                missing(ia, ib);
-            }
-            add
-            (
-                br[r], a, b,
-                ne ? &bonds_.faces()[r] : nullptr,
-                ne ? &bonds_.elements()[r*ne] : nullptr
-            );
-        }
         for (std::size_t k = 0; k < arrived.bonds.size(); ++k)
         {
             const std::int64_t ia = arrived.bondIds[k].a, ib = arrived.bondIds[k].b;
@@ -811,7 +859,7 @@ void World::redistribute(bool replicated)
         std::vector<WallPair> wp;
         for (const WallPair& c : wallPairs_)
         {
-            const std::int32_t a = indexOfId(oldId[c.p]);
+            const std::int32_t a = newOfOld[std::size_t(c.p)];
             if (a >= 0 && std::size_t(a) < nOwned_)
             {
                 wp.push_back(WallPair{a, c.wall, c.fs});
@@ -834,10 +882,24 @@ void World::redistribute(bool replicated)
     x0_ = p_.x;
     if (replicated)
     {
-        // The arrays had room for the whole sample: give it back
+        // The arrays had room for the whole sample: give it back (the
+        // bond store keeps a little room for bonds that arrive)
         p_.forEachArray([](const char*, auto& a) { a.shrink_to_fit(); });
         x0_.shrink_to_fit();
         std::vector<std::uint64_t>().swap(keys_);
+        const auto fitWithRoom = [](auto& a)
+        {
+            std::remove_reference_t<decltype(a)> b;
+            b.reserve(a.size() + a.size()/128 + 64);
+            b.assign(a.begin(), a.end());
+            a.swap(b);
+        };
+        fitWithRoom(bonds_.rows());
+        if (ne)
+        {
+            fitWithRoom(bonds_.faces());
+            fitWithRoom(bonds_.elements());
+        }
     }
 }
 
