@@ -39,11 +39,13 @@ World bondedBox
     double spread = 0.0,
     ContactParameters::Stiffness stiffness =
         ContactParameters::Stiffness::modulus,
-    bool bond = true
+    bool bond = true,
+    double rollingFriction = 0.0
 )
 {
     ContactParameters cp;
     cp.stiffness = stiffness;
+    cp.rollingFriction = rollingFriction;
     cp.modulus = 1e8;
     cp.stiffnessRatio = 2.5;
     cp.friction = 0.5;
@@ -611,18 +613,23 @@ TEST_CASE("the pair loop's AVX2 code gives the generic code's results bit "
           "for bit", "[unit][determinism]")
 {
     // Servo-confined boxes through both codes of the pair loop: where the
-    // CPU has AVX2, the plain model's pairs in four lanes
-    // (PairForcesLanes.hpp), flat joints and rolling resistance the loop
-    // compiled for AVX2. No fused multiply-add and no reassociation in
+    // CPU has AVX2, the pairs with parallel bonds or none in four lanes
+    // (PairForcesLanes.hpp), flat joints the loop compiled for AVX2. No fused multiply-add and no reassociation in
     // either, so the same operations round alike, and each lane takes the
     // branch the scalar code takes. The cases: bonds that break (weak
     // strengths, tension and shear), both stiffness modes, and an unbonded
-    // box whose contacts slide (Coulomb's limit) and open and close; with
+    // box whose contacts slide (Coulomb's limit) and open and close; the
+    // first and the last again with rolling resistance (its limit
+    // reached); with
     // division by zero, invalid operations and overflow trapped.
     const kernels::PairLoopCode initial = kernels::pairLoopCode();
     const Packing packing = smallBox(12);
-    enum class Box { breaking, series, sliding };
-    auto runWith = [&packing](kernels::PairLoopCode code, Box box)
+    enum class Box { breaking, series, sliding, breakingRolling, slidingRolling };
+    const auto sliding = [](Box b)
+    {
+        return b == Box::sliding || b == Box::slidingRolling;
+    };
+    auto runWith = [&packing, &sliding](kernels::PairLoopCode code, Box box)
     {
         REQUIRE(kernels::setPairLoopCode(code));
         World world = bondedBox
@@ -631,7 +638,9 @@ TEST_CASE("the pair loop's AVX2 code gives the generic code's results bit "
             box == Box::series
           ? ContactParameters::Stiffness::series
           : ContactParameters::Stiffness::modulus,
-            box != Box::sliding
+            !sliding(box),
+            box == Box::breakingRolling || box == Box::slidingRolling
+          ? 0.2 : 0.0
         );
         if (box == Box::series)
         {
@@ -647,10 +656,10 @@ TEST_CASE("the pair loop's AVX2 code gives the generic code's results bit "
         {
             Wall& W = world.wall(k);
             W.motion = Wall::Motion::servo;
-            W.targetStress = box == Box::sliding ? 3e5 : 1e6;
+            W.targetStress = sliding(box) ? 3e5 : 1e6;
             W.maxSpeed = 0.05;
         }
-        if (box == Box::sliding)
+        if (sliding(box))
         {
             // The top platen driven in: the packing rearranges, its
             // contacts slide
@@ -672,7 +681,14 @@ TEST_CASE("the pair loop's AVX2 code gives the generic code's results bit "
         CHECK(kernels::pairLoopCode() == kernels::PairLoopCode::generic);
         return;
     }
-    for (Box box : {Box::breaking, Box::series, Box::sliding})
+    for
+    (
+        Box box :
+        {
+            Box::breaking, Box::series, Box::sliding, Box::breakingRolling,
+            Box::slidingRolling
+        }
+    )
     {
         const World generic = runWith(kernels::PairLoopCode::generic, box);
         const World avx2 = runWith(kernels::PairLoopCode::avx2, box);
@@ -680,9 +696,25 @@ TEST_CASE("the pair loop's AVX2 code gives the generic code's results bit "
             "%zu pairs, %zu bonds intact\n", int(box),
             generic.breaks().size(), avx2.breaks().size(),
             generic.pairs().size(), generic.nBonds());
-        if (box != Box::sliding)
+        if (!sliding(box))
         {
             CHECK(generic.breaks().size() > 10);
+        }
+        if (box == Box::breakingRolling || box == Box::slidingRolling)
+        {
+            // The rolling moments, every one
+            const std::vector<Vec3>& a = generic.rollingMoments();
+            const std::vector<Vec3>& b = avx2.rollingMoments();
+            REQUIRE(a.size() == generic.pairs().size());
+            REQUIRE(b.size() == a.size());
+            std::size_t differ = 0, nonzero = 0;
+            for (std::size_t q = 0; q < a.size(); ++q)
+            {
+                differ += !sameBits(a[q], b[q]);
+                nonzero += norm2(a[q]) > 0.0;
+            }
+            CHECK(nonzero > 20);
+            CHECK(differ == 0);
         }
         CHECK(bitDifferences(generic, avx2) == 0);
     }

@@ -282,12 +282,12 @@ std::size_t pairForces
 #ifdef DEM_PAIR_LOOP_AVX2
     if (code() == PairLoopCode::avx2)
     {
-        if (!withRolling && bonds.nElements() == 0 && pairLanesCompiled())
+        if (bonds.nElements() == 0 && pairLanesCompiled())
         {
             return pairForcesLanes
             (
-                p, pairs, bonds, stiffness, contact, momentFactor, dt, time,
-                eventPressure, breaks
+                p, pairs, rolling, bonds, stiffness, contact, momentFactor,
+                dt, time, eventPressure, breaks
             );
         }
         return withRolling

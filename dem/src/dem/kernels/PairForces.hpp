@@ -27,10 +27,9 @@ namespace kernels
 {
 
 //- Which code the pair loop runs: compiled for any x86-64 (generic), or with
-//  AVX2 (the default where the CPU has it): there the plain model's pairs
-//  (parallel bonds or none, no rolling resistance) run four at a time in
-//  AVX2 lanes (PairForcesLanes.hpp), flat joints and rolling resistance
-//  the loop compiled for AVX2. Both codes give the same results bit for
+//  AVX2 (the default where the CPU has it): there the pairs with parallel
+//  bonds or none (rolling resistance or not) run four at a time in AVX2
+//  lanes (PairForcesLanes.hpp), flat joints the loop compiled for AVX2. Both codes give the same results bit for
 //  bit (no fused multiply-add; PairForces.cpp says why).
 enum class PairLoopCode { generic, avx2 };
 

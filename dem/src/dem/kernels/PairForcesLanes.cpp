@@ -31,7 +31,7 @@ bool pairLanesCompiled()
 
 std::size_t pairForcesLanes
 (
-    Particles&, std::vector<Pair>&, BondStore&,
+    Particles&, std::vector<Pair>&, std::vector<Vec3>&, BondStore&,
     const models::ContactStiffness&, const ContactParameters&, double,
     double, double, double, std::vector<BreakEvent>&
 )
@@ -226,6 +226,7 @@ std::size_t pairForcesLanes
 (
     Particles& p,
     std::vector<Pair>& pairList,
+    std::vector<Vec3>& rolling,
     BondStore& bonds,
     const models::ContactStiffness& stiffness,
     const ContactParameters& contact,
@@ -245,6 +246,11 @@ std::size_t pairForcesLanes
     Pair* const pairs = pairList.data();
     const std::size_t nPairs = pairList.size();
     models::Bond* const bondRows = bonds.rows().data();
+    // Rolling resistance (unbonded contacts' moments, one per pair)
+    const bool rollingOn =
+        contact.rollingFriction > 0.0 && rolling.size() == nPairs;
+    Vec3* __restrict mr = rollingOn ? rolling.data() : nullptr;
+    const D muR = bc(contact.rollingFriction);
 
     // Lanes without a bond read this row (their results are not kept)
     models::Bond spare{};
@@ -276,6 +282,10 @@ std::size_t pairForcesLanes
             if (c.bond < 0 && r2 >= cut*cut)
             {
                 c.fs = {0, 0, 0};
+                if (rollingOn)
+                {
+                    mr[q] = {0, 0, 0};
+                }
             }
             else if (!(r2 <= 0.0))
             {
@@ -360,15 +370,45 @@ std::size_t pairForcesLanes
             const V none{zero, zero, zero};
             const V pairFs = sel(touching, fs, none);
             const V Fc = sel(touching, fn*n + fs, none);
-
-            // ParallelBond.hpp's updateBond, where bonded
             const __m256i bondIndex = _mm256_set_epi64x(B[3], B[2], B[1], B[0]);
             const D bonded = _mm256_castsi256_pd
             (
                 _mm256_cmpgt_epi64(bondIndex, _mm256_set1_epi64x(-1))
             );
+
+            // LinearContact.hpp's rollingResistanceMoment, where touching
+            // and unbonded; the pair's moment is kept where touching and
+            // bonded, zeroed where not touching
+            V Mc = none;
+            V mrNew = none;
+            if (rollingOn)
+            {
+                const V mrOld = load3
+                (
+                    &mr[qs[0]].x, &mr[qs[1]].x, &mr[qs[2]].x, &mr[qs[3]].x
+                );
+                const D rolls = andNotMask(bonded, touching);
+                const D rBar = RA*RB/(RA + RB);
+                V r = rotateWithContactPlane(mrOld, n, spinDt);
+                const V dTheta = dt*(wB - wA);
+                const V dThs = dTheta - dot(dTheta, n)*n;
+                r = r - (ks*rBar*rBar)*dThs;
+                const D mMax = muR*rBar*((-kn)*gap);
+                const D m2 = norm2(r);
+                const D limited = andMask(rolls, cmpGt(m2, mMax*mMax));
+                if (lanes(limited))
+                {
+                    const D scale =
+                        mMax/sel(limited, _mm256_sqrt_pd(m2), one);
+                    r = sel(limited, V{r.x*scale, r.y*scale, r.z*scale}, r);
+                }
+                Mc = sel(rolls, r, none);
+                mrNew = sel(rolls, r, sel(touching, mrOld, none));
+            }
+
+            // ParallelBond.hpp's updateBond, where bonded
             V F = Fc;
-            V M = none;
+            V M = Mc;
             D cracked = zero, tension = zero;
             const int anyBond = lanes(bonded);
             if (anyBond)
@@ -445,7 +485,7 @@ std::size_t pairForcesLanes
                 cracked = andMask(bonded, orMask(tension, shear));
                 const D intact = andNotMask(cracked, bonded);
                 F = sel(intact, Fc + (bfn*n + bfs), Fc);
-                M = sel(intact, bmn*n + bms, none);
+                M = sel(intact, bmn*n + bms, Mc);
 
                 // The bonds' new state, broken ones too (as updateBond)
                 s0 = bfs.x; s1 = bfs.y; s2 = bfs.z; s3 = bms.x;
@@ -465,8 +505,12 @@ std::size_t pairForcesLanes
                 }
             }
 
-            Lanes3 fsOut, Fl, tA, tB;
+            Lanes3 fsOut, Fl, tA, tB, mrOut;
             fsOut.store(pairFs);
+            if (rollingOn)
+            {
+                mrOut.store(mrNew);
+            }
             Fl.store(F);
             tA.store(cross(armA, F) + M);
             tB.store(cross(armB, F) + M);
@@ -484,6 +528,10 @@ std::size_t pairForcesLanes
             {
                 Pair& c = pairs[qs[l]];
                 c.fs = fsOut[l];
+                if (rollingOn)
+                {
+                    mr[qs[l]] = mrOut[l];
+                }
                 const std::int32_t i = I[l], j = J[l];
                 if (crackedLanes & (1 << l))
                 {

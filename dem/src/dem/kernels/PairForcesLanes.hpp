@@ -23,8 +23,8 @@
 // scalar loop does not, so they run under OpenFOAM's trapping
 // (FOAM_SIGFPE).
 //
-// Used for the plain model (no rolling resistance) with parallel bonds or
-// no bonds; flat joints and rolling resistance run the scalar loop.
+// Used with parallel bonds or no bonds, with or without rolling resistance;
+// flat joints run the scalar loop.
 #pragma once
 
 #include "dem/BondStore.hpp"
@@ -45,12 +45,13 @@ namespace kernels
 bool pairLanesCompiled();
 
 //- The pair loop in lanes (the CPU must have AVX2); the arguments and the
-//  result as kernels::pairForces's, without rolling resistance and with
-//  parallel bonds only (bonds.nElements() == 0)
+//  result as kernels::pairForces's, with parallel bonds only
+//  (bonds.nElements() == 0)
 std::size_t pairForcesLanes
 (
     Particles& p,
     std::vector<Pair>& pairs,
+    std::vector<Vec3>& rolling,
     BondStore& bonds,
     const models::ContactStiffness& stiffness,
     const ContactParameters& contact,
