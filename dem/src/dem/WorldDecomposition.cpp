@@ -702,14 +702,15 @@ void World::redistribute(bool replicated)
 
     // The rows stay where they are: each list is moved out of its store,
     // compacted in place to the rows that stay this rank's, renumbered,
-    // and the arrived rows appended (no second copy of the lists)
+    // and the arrived rows appended (no second copy of the lists).
+    // carry(kept, r, row) moves row r's companions to kept; returns the
+    // rows kept.
+    const auto keepMine = [&](auto& rows, auto&& carry)
     {
-        std::vector<Pair> rows = std::move(pairs_.rows());
-        std::vector<Vec3> roll = std::move(pairs_.rolling());
         std::size_t kept = 0;
-        for (std::size_t q = 0; q < rows.size(); ++q)
+        for (std::size_t r = 0; r < rows.size(); ++r)
         {
-            Pair c = rows[q];
+            auto c = rows[r];
             if (!mine(c.i, c.j))
             {
                 continue;
@@ -723,26 +724,38 @@ void World::redistribute(bool replicated)
             c.i = a;
             c.j = b;
             rows[kept] = c;
-            if (rolling)
-            {
-                roll[kept] = roll[q];
-            }
+            carry(kept, r, c);
             ++kept;
         }
         rows.resize(kept);
-        if (rolling)
-        {
-            roll.resize(kept);
-        }
+        return kept;
+    };
+    // Room for the rows that arrive with a little to spare: a list does not
+    // double (and fault in twice its memory) when a few rows come
+    const auto room = [](std::size_t need) { return need + need/128 + 64; };
+    {
+        std::vector<Pair> rows = std::move(pairs_.rows());
+        std::vector<Vec3> roll = std::move(pairs_.rolling());
+        const std::size_t kept = keepMine
+        (
+            rows,
+            [&](std::size_t k, std::size_t q, const Pair&)
+            {
+                if (rolling)
+                {
+                    roll[k] = roll[q];
+                }
+            }
+        );
         const std::size_t need = kept + arrived.pairs.size();
         if (need > rows.capacity())
         {
-            const std::size_t room = need + need/128 + 64;
-            rows.reserve(room);
-            if (rolling)
-            {
-                roll.reserve(room);
-            }
+            rows.reserve(room(need));
+        }
+        if (rolling)
+        {
+            roll.resize(kept);
+            roll.reserve(rows.capacity());
         }
         for (const IdRows::PairRow& c : arrived.pairs)
         {
@@ -771,54 +784,35 @@ void World::redistribute(bool replicated)
         std::vector<models::ElementState> elements =
             std::move(bonds_.elements());
         std::size_t nIntact = 0;
-        std::size_t kept = 0;
-        for (std::size_t r = 0; r < rows.size(); ++r)
+        const std::size_t kept = keepMine
+        (
+            rows,
+            [&](std::size_t k, std::size_t r, const models::Bond& c)
+            {
+                nIntact += c.alive ? 1 : 0;
+                if (ne)
+                {
+                    faces[k] = faces[r];
+                    std::copy
+                    (
+                        elements.begin() + std::ptrdiff_t(r*ne),
+                        elements.begin() + std::ptrdiff_t((r + 1)*ne),
+                        elements.begin() + std::ptrdiff_t(k*ne)
+                    );
+                }
+            }
+        );
+        const std::size_t need = kept + arrived.bonds.size();
+        if (need > rows.capacity())
         {
-            models::Bond c = rows[r];
-            if (!mine(c.i, c.j))
-            {
-                continue;
-            }
-            const std::int32_t a = newOfOld[std::size_t(c.i)];
-            const std::int32_t b = newOfOld[std::size_t(c.j)];
-            if (a < 0 || b < 0)
-            {
-                missing(oldId[c.i], oldId[c.j]);
-            }
-            c.i = a;
-            c.j = b;
-            nIntact += c.alive ? 1 : 0;
-            rows[kept] = c;
-            if (ne)
-            {
-                faces[kept] = faces[r];
-                std::copy
-                (
-                    elements.begin() + std::ptrdiff_t(r*ne),
-                    elements.begin() + std::ptrdiff_t((r + 1)*ne),
-                    elements.begin() + std::ptrdiff_t(kept*ne)
-                );
-            }
-            ++kept;
+            rows.reserve(room(need));
         }
-        rows.resize(kept);
         if (ne)
         {
             faces.resize(kept);
             elements.resize(kept*ne);
-        }
-        // Room for the arrived rows with a little to spare: the store does
-        // not double (and fault in twice its memory) when a few bonds come
-        const std::size_t need = kept + arrived.bonds.size();
-        if (need > rows.capacity())
-        {
-            const std::size_t room = need + need/128 + 64;
-            rows.reserve(room);
-            if (ne)
-            {
-                faces.reserve(room);
-                elements.reserve(room*ne);
-            }
+            faces.reserve(rows.capacity());
+            elements.reserve(rows.capacity()*ne);
         }
         const auto add = [&]
         (
@@ -887,10 +881,10 @@ void World::redistribute(bool replicated)
         p_.forEachArray([](const char*, auto& a) { a.shrink_to_fit(); });
         x0_.shrink_to_fit();
         std::vector<std::uint64_t>().swap(keys_);
-        const auto fitWithRoom = [](auto& a)
+        const auto fitWithRoom = [&room](auto& a)
         {
             std::remove_reference_t<decltype(a)> b;
-            b.reserve(a.size() + a.size()/128 + 64);
+            b.reserve(room(a.size()));
             b.assign(a.begin(), a.end());
             a.swap(b);
         };

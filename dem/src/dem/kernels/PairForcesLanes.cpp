@@ -164,20 +164,12 @@ inline V load3(const double* a0, const double* a1, const double* a2,
     const double* a3)
 {
     const __m256i m = _mm256_set_epi64x(0, -1, -1, -1);
-    const D r0 = _mm256_maskload_pd(a0, m);
-    const D r1 = _mm256_maskload_pd(a1, m);
-    const D r2 = _mm256_maskload_pd(a2, m);
-    const D r3 = _mm256_maskload_pd(a3, m);
-    const D t0 = _mm256_unpacklo_pd(r0, r1);
-    const D t1 = _mm256_unpackhi_pd(r0, r1);
-    const D t2 = _mm256_unpacklo_pd(r2, r3);
-    const D t3 = _mm256_unpackhi_pd(r2, r3);
-    return
-    {
-        _mm256_permute2f128_pd(t0, t2, 0x20),
-        _mm256_permute2f128_pd(t1, t3, 0x20),
-        _mm256_permute2f128_pd(t0, t2, 0x31)
-    };
+    D r0 = _mm256_maskload_pd(a0, m);
+    D r1 = _mm256_maskload_pd(a1, m);
+    D r2 = _mm256_maskload_pd(a2, m);
+    D r3 = _mm256_maskload_pd(a3, m);
+    transpose(r0, r1, r2, r3);
+    return {r0, r1, r2};
 }
 
 inline V load3(const Vec3* a, const std::int32_t* k)
@@ -330,6 +322,11 @@ std::size_t pairForcesLanes
             const V vt = vrel - vn*n;
             const D spin = half*dot(wA + wB, n);
             const D spinDt = spin*dt;
+            // The relative rotation over the step and its part in the
+            // contact plane (rolling resistance and the bond's bending)
+            const V dTheta = dt*(wB - wA);
+            const D dThn = dot(dTheta, n);
+            const V dThs = dTheta - dThn*n;
 
             // LinearContact.hpp's linearContactForce, where gap < 0
             D kn, ks;
@@ -383,15 +380,10 @@ std::size_t pairForcesLanes
             V mrNew = none;
             if (rollingOn)
             {
-                const V mrOld = load3
-                (
-                    &mr[qs[0]].x, &mr[qs[1]].x, &mr[qs[2]].x, &mr[qs[3]].x
-                );
+                const V mrOld = load3(mr, qs);
                 const D rolls = andNotMask(bonded, touching);
                 const D rBar = RA*RB/(RA + RB);
                 V r = rotateWithContactPlane(mrOld, n, spinDt);
-                const V dTheta = dt*(wB - wA);
-                const V dThs = dTheta - dot(dTheta, n)*n;
                 r = r - (ks*rBar*rBar)*dThs;
                 const D mMax = muR*rBar*((-kn)*gap);
                 const D m2 = norm2(r);
@@ -465,9 +457,6 @@ std::size_t pairForcesLanes
                 bms = rotateWithContactPlane(bms, n, spinDt);
                 bfn = bfn - knA*vn*dt;
                 bfs = bfs - (ksA*dt)*vt;
-                const V dTheta = dt*(wB - wA);
-                const D dThn = dot(dTheta, n);
-                const V dThs = dTheta - dThn*n;
                 bmn = bmn - ksJ*dThn;
                 bms = bms - knI*dThs;
 
