@@ -29,8 +29,9 @@ namespace kernels
 //- Which code the pair loop runs: compiled for any x86-64 (generic), or with
 //  AVX2 (the default where the CPU has it): there the pairs with parallel
 //  bonds or none (rolling resistance or not) run four at a time in AVX2
-//  lanes (PairForcesLanes.hpp), flat joints the loop compiled for AVX2. Both codes give the same results bit for
-//  bit (no fused multiply-add; PairForces.cpp says why).
+//  lanes (PairForcesLanes.hpp), flat joints the loop compiled for AVX2.
+//  Both codes give the same results bit for bit (no fused multiply-add;
+//  PairForces.cpp says why).
 enum class PairLoopCode { generic, avx2 };
 
 //- The code in use

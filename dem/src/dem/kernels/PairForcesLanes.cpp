@@ -382,20 +382,27 @@ std::size_t pairForcesLanes
             {
                 const V mrOld = load3(mr, qs);
                 const D rolls = andNotMask(bonded, touching);
-                const D rBar = RA*RB/(RA + RB);
-                V r = rotateWithContactPlane(mrOld, n, spinDt);
-                r = r - (ks*rBar*rBar)*dThs;
-                const D mMax = muR*rBar*((-kn)*gap);
-                const D m2 = norm2(r);
-                const D limited = andMask(rolls, cmpGt(m2, mMax*mMax));
-                if (lanes(limited))
+                mrNew = sel(touching, mrOld, none);
+                // A quad of bonded or open pairs (most of a bonded
+                // sample's) has no moment to roll
+                if (lanes(rolls))
                 {
-                    const D scale =
-                        mMax/sel(limited, _mm256_sqrt_pd(m2), one);
-                    r = sel(limited, V{r.x*scale, r.y*scale, r.z*scale}, r);
+                    const D rBar = RA*RB/(RA + RB);
+                    V r = rotateWithContactPlane(mrOld, n, spinDt);
+                    r = r - (ks*rBar*rBar)*dThs;
+                    const D mMax = muR*rBar*((-kn)*gap);
+                    const D m2 = norm2(r);
+                    const D limited = andMask(rolls, cmpGt(m2, mMax*mMax));
+                    if (lanes(limited))
+                    {
+                        const D scale =
+                            mMax/sel(limited, _mm256_sqrt_pd(m2), one);
+                        r = sel(limited, V{r.x*scale, r.y*scale, r.z*scale},
+                            r);
+                    }
+                    Mc = sel(rolls, r, none);
+                    mrNew = sel(rolls, r, mrNew);
                 }
-                Mc = sel(rolls, r, none);
-                mrNew = sel(rolls, r, sel(touching, mrOld, none));
             }
 
             // ParallelBond.hpp's updateBond, where bonded
