@@ -382,8 +382,9 @@ def microcrackSample(sampleDir):
     [GPa], nu, UCS, T [MPa], UCSoverT} of the sample's calibration
     (<dir>/calibration: bpmCalibrate's results.dat) and {bonds, deleted,
     microcrackDUIxy (planar, nMaxXY levels), microcrackDUI (cube, nMax)}
-    of its slab (<dir>/base: bpmMicrocracks' report and deleted bonds);
-    None before the slab is made"""
+    of its slab (<dir>/base: bpmMicrocracks' report and deleted bonds),
+    scale (Allrun -scale's N, <dir>/mode: 1 without); None before the
+    slab is made"""
     base = os.path.join(sampleDir, "base")
     out = os.path.join(base, "postProcessing/microcracks")
     if not os.path.isfile(os.path.join(out, "report.dat")):
@@ -397,7 +398,9 @@ def microcrackSample(sampleDir):
     pts = np.loadtxt(os.path.join(out, "deletedBonds.csv"), delimiter=",",
                      skiprows=1, ndmin=2)
     run = Run(base)
+    mode = open(os.path.join(sampleDir, "mode")).read().split()
     return dict(
+        scale=int(mode[2]) if mode[1:2] == ["-scale"] else 1,
         iterations=int(m.group(1)), converged=int(m.group(2)),
         matched=int(within["youngModulus"] and within["poissonRatio"]
                     and within["UCS"]),
