@@ -31,6 +31,7 @@ add_library(dem SHARED
     src/dem/analysis/Dui.cpp
     src/dem/neighbour/NeighbourSearch.cpp
     src/dem/io/StateFile.cpp
+    src/dem/io/InstalledFile.cpp
 )
 # HDF5: the parallel (MPI-IO) build where there is one (Debian's
 # libhdf5-openmpi-dev), so that the ranks of a decomposed World write one

@@ -3,6 +3,7 @@
 #include "dem/procedures/Genesis.hpp"
 #include "dem/procedures/Packing.hpp"
 #include "dem/World.hpp"
+#include "dem/io/StateFile.hpp"
 #include "genesisSample.hpp"
 
 #include <catch2/catch.hpp>
@@ -11,6 +12,8 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
+#include <vector>
 
 using namespace dem;
 using dem::test::smallSample;
@@ -59,45 +62,63 @@ SharedSample& shared()
 } // namespace
 
 
+namespace
+{
+
+//- A 9 mm box with a 1 mm bore along x (~100 particles)
+GenesisParameters boredSample(std::uint64_t seed)
+{
+    GenesisParameters gp = smallSample(seed, 0.009);
+    gp.borehole.enabled = true;
+    gp.borehole.axis = Axis::x;
+    gp.borehole.centre[0] = 0.0045;
+    gp.borehole.centre[1] = 0.004;
+    gp.borehole.radius = 1e-3;
+    return gp;
+}
+
+//- Everything of a sample that a bit-for-bit comparison looks at
+std::vector<double> fingerprint(const World& w, const GenesisReport& r)
+{
+    std::vector<double> out;
+    const Particles& P = w.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+    {
+        out.push_back(double(P.id[i]));
+        out.push_back(P.x[i].x);
+        out.push_back(P.x[i].y);
+        out.push_back(P.x[i].z);
+        out.push_back(P.v[i].z);
+        out.push_back(P.radius[i]);
+    }
+    for (const models::Bond& b : w.bonds())
+    {
+        out.push_back(double(b.i));
+        out.push_back(double(b.j));
+        out.push_back(b.sigmaC);
+        out.push_back(b.cohesion);
+    }
+    for (const Wall& W : w.walls())
+    {
+        out.push_back(W.point.x + W.point.y + W.point.z);
+        out.push_back(W.stress);
+    }
+    out.push_back(r.porosity);
+    out.push_back(r.particleStress);
+    return out;
+}
+
+} // namespace
+
+
 TEST_CASE("genesis: same seed gives the same sample bit for bit",
           "[unit][genesis]")
 {
     auto fingerprint = [](std::uint64_t seed)
     {
-        GenesisParameters gp = smallSample(seed, 0.009);
-        gp.borehole.enabled = true;
-        gp.borehole.axis = Axis::x;
-        gp.borehole.centre[0] = 0.0045;
-        gp.borehole.centre[1] = 0.004;
-        gp.borehole.radius = 1e-3;
         GenesisReport r;
-        const World w = generateSample(gp, r);
-        std::vector<double> out;
-        const Particles& P = w.particles();
-        for (std::size_t i = 0; i < P.size(); ++i)
-        {
-            out.push_back(double(P.id[i]));
-            out.push_back(P.x[i].x);
-            out.push_back(P.x[i].y);
-            out.push_back(P.x[i].z);
-            out.push_back(P.v[i].z);
-            out.push_back(P.radius[i]);
-        }
-        for (const models::Bond& b : w.bonds())
-        {
-            out.push_back(double(b.i));
-            out.push_back(double(b.j));
-            out.push_back(b.sigmaC);
-            out.push_back(b.cohesion);
-        }
-        for (const Wall& W : w.walls())
-        {
-            out.push_back(W.point.x + W.point.y + W.point.z);
-            out.push_back(W.stress);
-        }
-        out.push_back(r.porosity);
-        out.push_back(r.particleStress);
-        return out;
+        const World w = generateSample(boredSample(seed), r);
+        return ::fingerprint(w, r);
     };
     const std::vector<double> a = fingerprint(5), b = fingerprint(5);
     REQUIRE(a.size() == b.size());
@@ -108,6 +129,134 @@ TEST_CASE("genesis: same seed gives the same sample bit for bit",
     }
     CHECK(differ == 0);
     CHECK(fingerprint(6) != a);
+}
+
+
+TEST_CASE("genesis: an installed assembly, written and read back, bonds"
+          " the sample generateSample makes, bit for bit", "[unit][genesis]")
+{
+    // Stages 1-3 depend on neither the bonds, nor the sample's contact
+    // stiffness when the installation has its own, nor the bore or the
+    // seed of the strengths: one installed assembly serves samples that
+    // differ only in those (a study's calibrated samples)
+    GenesisParameters gp = boredSample(5);
+    gp.install.modulus = 1e9;
+    gp.install.stiffnessRatio = 2.5;
+    const std::string file =
+        "/tmp/bpmFoam-test-installed-" + std::to_string(::getpid()) + ".h5";
+    GenesisReport r0;
+    {
+        const World installed = installAssembly(gp, r0);
+        CHECK(installed.nBonds() == 0);
+        writeInstalled(installed, gp, r0, file);
+    }
+    GenesisParameters other = gp;
+    other.contact.modulus = 2.3e9;
+    other.contact.stiffnessRatio = 1.7;
+    other.bond.modulus = 3.1e9;
+    other.bond.tensileStrength = 8e6;
+    other.bond.cohesion = 9e6;
+    other.borehole.radius = 1.4e-3;
+    other.wallFriction = 0.2;
+    other.seed = 17;
+    CHECK(installKey(other) == installKey(gp));
+    for (const GenesisParameters& p : {gp, other})
+    {
+        GenesisReport rFresh, rRead;
+        const World fresh = generateSample(p, rFresh);
+        const World read = bondAssembly(readInstalled(file, p, rRead), p, rRead);
+        CHECK(rRead.installedRead);
+        CHECK_FALSE(rFresh.installedRead);
+        const std::vector<double> a = fingerprint(fresh, rFresh);
+        const std::vector<double> b = fingerprint(read, rRead);
+        REQUIRE(a.size() == b.size());
+        std::size_t differ = 0;
+        for (std::size_t k = 0; k < a.size(); ++k)
+        {
+            differ += (a[k] != b[k]);   // exact: bit for bit
+        }
+        CHECK(differ == 0);
+        CHECK(read.nBonds() == fresh.nBonds());
+        CHECK(rRead.nPacked == rFresh.nPacked);
+        CHECK(rRead.installSteps == rFresh.installSteps);
+        CHECK(rRead.nFloating == rFresh.nFloating);
+        CHECK(rRead.nGrown == rFresh.nGrown);
+        CHECK(rRead.installedPorosity == rFresh.installedPorosity);
+        CHECK(rRead.meanWallStress == rFresh.meanWallStress);
+        CHECK(rRead.packingPorosity == rFresh.packingPorosity);
+    }
+    // The other bore and bonds did make another sample
+    {
+        GenesisReport a, b;
+        CHECK(generateSample(gp, a).nBonds() != generateSample(other, b).nBonds());
+    }
+
+    // Parameters that stages 1-3 depend on: refused, naming the file and
+    // the parameter with both values
+    auto refused = [&](const GenesisParameters& p, const std::string& name)
+    {
+        GenesisReport r;
+        try
+        {
+            readInstalled(file, p, r);
+            FAIL("readInstalled accepted another " << name);
+        }
+        catch (const std::invalid_argument& e)
+        {
+            const std::string what = e.what();
+            INFO(what);
+            CHECK(what.find(file) != std::string::npos);
+            CHECK(what.find(name + ":") != std::string::npos);
+        }
+    };
+    GenesisParameters p = gp;
+    p.install.stress = 2e5;
+    refused(p, "install.stress");
+    p = gp;
+    p.packing.seed = 6;
+    refused(p, "packing.seed");
+    p = gp;
+    p.install.modulus = 0;      // the installation has the case's: the
+    CHECK(installKey(p) == installKey(gp));     // same 1e9 ...
+    p.contact.modulus = 2e9;                    // ... until it changes
+    refused(p, "install.contact.modulus");
+    p = gp;
+    p.floaters.maxRounds = 3;
+    refused(p, "floaters.maxRounds");
+    p = gp;
+    p.integration.safety = 0.5;
+    refused(p, "install.integration.safety");
+
+    // Not an installed assembly: a sample's state, a truncated file, none
+    {
+        GenesisReport r;
+        io::writeState(generateSample(gp, r), file + ".sample");
+        CHECK_THROWS_WITH
+        (
+            readInstalled(file + ".sample", gp, r),
+            Catch::Contains("/genesis: missing group")
+        );
+        std::remove((file + ".sample").c_str());
+    }
+    {
+        std::FILE* in = std::fopen(file.c_str(), "rb");
+        REQUIRE(in);
+        std::vector<char> bytes(4096);
+        const std::size_t n = std::fread(bytes.data(), 1, bytes.size(), in);
+        std::fclose(in);
+        std::FILE* out = std::fopen((file + ".cut").c_str(), "wb");
+        std::fwrite(bytes.data(), 1, n, out);
+        std::fclose(out);
+        GenesisReport r;
+        CHECK_THROWS_AS(readInstalled(file + ".cut", gp, r), io::StateFileError);
+        std::remove((file + ".cut").c_str());
+        CHECK_THROWS_WITH
+        (
+            readInstalled(file + ".none", gp, r),
+            Catch::Contains(file + ".none")
+        );
+    }
+    std::remove(file.c_str());
 }
 
 

@@ -1,8 +1,7 @@
 #include "dem/io/StateFile.hpp"
 #include "dem/World.hpp"
 #include "dem/parallel/Communicator.hpp"
-
-#include <hdf5.h>
+#include "dem/io/Hdf5Files.hpp"
 
 #include <cstdio>
 #include <fcntl.h>
@@ -29,20 +28,9 @@ template<> hid_t h5type<std::int64_t>() { return H5T_NATIVE_INT64; }
 template<> hid_t h5type<std::uint64_t>() { return H5T_NATIVE_UINT64; }
 template<> hid_t h5type<std::uint8_t>() { return H5T_NATIVE_UINT8; }
 
-//- Owns an HDF5 identifier
-class Handle
-{
-public:
-    Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-    ~Handle() { if (id_ >= 0) { close_(id_); } }
-    Handle(const Handle&) = delete;
-    Handle& operator=(const Handle&) = delete;
-    operator hid_t() const { return id_; }
-    bool valid() const { return id_ >= 0; }
-private:
-    hid_t id_;
-    herr_t (*close_)(hid_t);
-};
+using detail::Handle;
+using detail::fsyncPath;
+using detail::directoryOf;
 
 //- Error context: the file being read or written
 struct Context
@@ -460,22 +448,6 @@ Handle openGroup(const Context& ctx, hid_t file, const char* name)
         ctx.fail(std::string("/") + name, "cannot open group");
     }
     return Handle(H5Gopen2(file, name, H5P_DEFAULT), H5Gclose);
-}
-
-void fsyncPath(const std::string& p)
-{
-    const int fd = ::open(p.c_str(), O_RDONLY);
-    if (fd >= 0)
-    {
-        ::fsync(fd);
-        ::close(fd);
-    }
-}
-
-std::string directoryOf(const std::string& p)
-{
-    const auto slash = p.find_last_of('/');
-    return slash == std::string::npos ? std::string(".") : p.substr(0, slash + 1);
 }
 
 //- What a state file holds, from a World (serial) or from one rank's
@@ -910,13 +882,10 @@ void writeState(const World& w, const std::string& path)
             throw;
         }
     }
-    fsyncPath(tmp);
-    if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    if (!detail::renameInto(tmp, path))
     {
-        std::remove(tmp.c_str());
         ctx.fail(path, "cannot rename the temporary file into place");
     }
-    fsyncPath(directoryOf(path));
 }
 
 

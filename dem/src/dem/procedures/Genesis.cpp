@@ -326,9 +326,66 @@ double unbalancedForceRatio(World& world)
 }
 
 
+namespace
+{
+
+//- The progress lines: os << ... then flush() hands one to the log
+struct LogLines : std::ostringstream
+{
+    const GenesisLog& log;
+
+    explicit LogLines(const GenesisLog& l) : log(l) { precision(6); }
+
+    void flush()
+    {
+        if (log)
+        {
+            log(str());
+        }
+        str("");
+    }
+};
+
+// The installation's contact model: the case's, with the installation's
+// friction and, where set, its own modulus and kn/ks
+ContactParameters installContact(const GenesisParameters& params)
+{
+    ContactParameters c = params.contact;
+    c.friction = params.install.friction;
+    if (params.install.modulus > 0)
+    {
+        c.modulus = params.install.modulus;
+    }
+    if (params.install.stiffnessRatio > 0)
+    {
+        c.stiffnessRatio = params.install.stiffnessRatio;
+    }
+    // Free rolling while installing: rolling resistance is a property of the
+    // bonded material's broken contacts, and during the genesis it would
+    // only hold the packing looser (coordination 2.9 instead of 3.7 at
+    // mu_r = 0.2 on the lab-test tutorial sample)
+    c.rollingFriction = 0.0;
+    return c;
+}
+
+// The installation's integration: quasi-static, no gravity
+IntegrationParameters installIntegration(const GenesisParameters& params)
+{
+    IntegrationParameters g = params.integration;
+    g.damping = 0.7;
+    g.gravity = Vec3{0, 0, 0};
+    // Quasi-static: inertia raised so every particle is stable at the
+    // slowest one's step; the end state does not depend on the masses
+    g.densityScaling = true;
+    return g;
+}
+
+} // namespace
+
+
 // ---- genesis ----------------------------------------------------------------
 
-World generateSample
+World installAssembly
 (
     const GenesisParameters& params,
     GenesisReport& report,
@@ -337,10 +394,8 @@ World generateSample
 )
 {
     checkGenesisParameters(params);
-    auto say = [&](const std::string& s) { if (log) { log(s); } };
-    std::ostringstream os;
-    os.precision(6);
-    auto flush = [&]() { say(os.str()); os.str(""); };
+    LogLines os(log);
+    auto flush = [&]() { os.flush(); };
 
     report = GenesisReport();
     const auto t0 = Clock::now();
@@ -365,28 +420,11 @@ World generateSample
 
     // ---- 2 install: unbonded, installation friction, quasi-static --------------
     const auto t1 = Clock::now();
-    ContactParameters installContact = params.contact;
-    installContact.friction = params.install.friction;
-    if (params.install.modulus > 0)
-    {
-        installContact.modulus = params.install.modulus;
-    }
-    if (params.install.stiffnessRatio > 0)
-    {
-        installContact.stiffnessRatio = params.install.stiffnessRatio;
-    }
-    // Free rolling while installing: rolling resistance is a property of the
-    // bonded material's broken contacts, and during the genesis it would
-    // only hold the packing looser (coordination 2.9 instead of 3.7 at
-    // mu_r = 0.2 on the lab-test tutorial sample)
-    installContact.rollingFriction = 0.0;
-    IntegrationParameters installIntegration = params.integration;
-    installIntegration.damping = 0.7;
-    installIntegration.gravity = Vec3{0, 0, 0};
-    // Quasi-static: inertia raised so every particle is stable at the
-    // slowest one's step; the end state does not depend on the masses
-    installIntegration.densityScaling = true;
-    World w(installContact, params.bond, installIntegration, params.seed);
+    World w
+    (
+        installContact(params), params.bond, installIntegration(params),
+        params.seed
+    );
     // Decomposed: each rank builds its box's particles only, over the boxes
     // a whole world of them would take (Decomposition::around)
     Decomposition installBoxes;
@@ -676,6 +714,36 @@ World generateSample
        << " Pa, Love-Weber mean stress " << report.particleStress << " Pa, "
        << report.nFloating << " floating, " << report.installSeconds << " s";
     flush();
+    return w;
+}
+
+
+World bondAssembly
+(
+    World w,
+    const GenesisParameters& params,
+    GenesisReport& report,
+    const GenesisLog& log,
+    const std::shared_ptr<Communicator>& comm
+)
+{
+    checkGenesisParameters(params);
+    LogLines os(log);
+    auto flush = [&]() { os.flush(); };
+    const auto t2 = Clock::now();
+    const int nf =
+        params.floaters.minContacts > 0 ? params.floaters.minContacts : 3;
+    const bool series =
+        params.contact.stiffness == ContactParameters::Stiffness::series;
+    if (bool(comm) != w.decomposed())
+    {
+        throw std::invalid_argument
+        (
+            "dem::bondAssembly: the installed assembly is "
+          + std::string(w.decomposed() ? "" : "not ") + "decomposed, the"
+            " genesis " + (comm ? "is" : "is not")
+        );
+    }
 
     // ---- 4 borehole, 5 bond ----------------------------------------------------
     Packing sample;
@@ -814,7 +882,9 @@ World generateSample
     report.coordination = 2.0*double(report.nContacts)/nSample;
     report.bondsPerParticle = 2.0*double(report.nBonds)/nSample;
     report.nFloatingFinal = countFloating(out, nf);
-    report.totalSeconds = secondsSince(t0);
+    report.bondSeconds = secondsSince(t2);
+    report.totalSeconds =
+        report.packSeconds + report.installSeconds + report.bondSeconds;
 
     os << "sample: " << report.nParticles << " particles (" << report.nDeleted
        << " deleted for the borehole), porosity " << report.porosity
@@ -824,6 +894,96 @@ World generateSample
        << " contacts, " << report.totalSeconds << " s";
     flush();
     return out;
+}
+
+World generateSample
+(
+    const GenesisParameters& params,
+    GenesisReport& report,
+    const GenesisLog& log,
+    const std::shared_ptr<Communicator>& comm
+)
+{
+    World installed = installAssembly(params, report, log, comm);
+    return bondAssembly(std::move(installed), params, report, log, comm);
+}
+
+
+std::string installKey(const GenesisParameters& params)
+{
+    std::ostringstream os;
+    os.precision(17);
+    auto vec = [&](const char* name, const Vec3& v)
+    {
+        os << name << ' ' << v.x << ' ' << v.y << ' ' << v.z << '\n';
+    };
+    auto num = [&](const char* name, auto v)
+    {
+        os << name << ' ' << v << '\n';
+    };
+
+    // 1 pack
+    const PackingParameters& p = params.packing;
+    vec("packing.lo", p.lo);
+    vec("packing.hi", p.hi);
+    num("packing.nParticles", p.nParticles);
+    num("packing.rMin", p.rMin);
+    num("packing.rMax", p.rMax);
+    num("packing.porosity", p.porosity);
+    num("packing.density", p.density);
+    num("packing.modulus", p.modulus);
+    num("packing.seed", p.seed);
+    num("packing.relaxSteps", p.relaxSteps);
+    num("packing.refinement.enabled", int(p.refinement.enabled));
+    if (p.refinement.enabled)
+    {
+        num("packing.refinement.axis", p.refinement.axis);
+        num("packing.refinement.centre0", p.refinement.centre[0]);
+        num("packing.refinement.centre1", p.refinement.centre[1]);
+        num("packing.refinement.radius", p.refinement.radius);
+        num("packing.refinement.factor", p.refinement.factor);
+    }
+
+    // 2, 3 the installation's world
+    const ContactParameters c = installContact(params);
+    num("install.contact.stiffness", int(c.stiffness));
+    if (c.stiffness == ContactParameters::Stiffness::series)
+    {
+        num("install.particleKn", params.particleKn);
+        num("install.particleKs", params.particleKs);
+    }
+    else
+    {
+        num("install.contact.modulus", c.modulus);
+        num("install.contact.stiffnessRatio", c.stiffnessRatio);
+    }
+    num("install.contact.friction", c.friction);
+    num("install.contact.rollingFriction", c.rollingFriction);
+    const IntegrationParameters g = installIntegration(params);
+    num("install.integration.damping", g.damping);
+    num("install.integration.safety", g.safety);
+    num("install.integration.timeStep", g.timeStep);
+    num("install.integration.skin", g.skin);
+    vec("install.integration.gravity", g.gravity);
+    num("install.integration.densityScaling", int(g.densityScaling));
+    num("install.integration.sortInterval", g.sortInterval);
+    const InstallParameters& i = params.install;
+    num("install.stress", i.stress);
+    num("install.tolerance", i.tolerance);
+    num("install.forceRatio", i.forceRatio);
+    num("install.maxSpeed", i.maxSpeed);
+    num("install.minSteps", i.minSteps);
+    num("install.maxSteps", i.maxSteps);
+    num("install.checkInterval", i.checkInterval);
+    const FloaterParameters& f = params.floaters;
+    num("floaters.minContacts", f.minContacts);
+    if (f.minContacts > 0)
+    {
+        num("floaters.growthStep", f.growthStep);
+        num("floaters.maxGrowth", f.maxGrowth);
+        num("floaters.maxRounds", f.maxRounds);
+    }
+    return os.str();
 }
 
 } // namespace dem

@@ -173,6 +173,8 @@ struct GenesisReport
     int floaterRounds = 0;
 
     double packSeconds = 0.0, installSeconds = 0.0, totalSeconds = 0.0;
+    double bondSeconds = 0.0;           //!< stages 4 and 5 [s]
+    bool installedRead = false;         //!< stages 1-3 from readInstalled
 };
 
 //- Progress lines (the utility prints them OpenFOAM-style)
@@ -211,6 +213,77 @@ World generateSample
     GenesisReport& report,
     const GenesisLog& log = GenesisLog(),
     const std::shared_ptr<Communicator>& comm = nullptr
+);
+
+// ---- the installed assembly, reused ------------------------------------------
+//
+// Stages 1-3 (packing, installation, floaters) depend on the packing, the
+// installation and the floater parameters and, through the installation
+// world, on the contact model where the installation does not set its own
+// (installModulus, installStiffnessRatio) and on the integration; they do
+// not depend on the bonds, the bonded sample's contact stiffness when the
+// installation has its own, the wall friction or the borehole. Samples
+// that differ only in those (bpmCalibrate's iterations, a study's samples
+// with their own calibrated micro-parameters) share one installed
+// assembly: generateSample is installAssembly then bondAssembly, and
+// bondAssembly on an assembly written by writeInstalled and read back by
+// readInstalled gives the same sample bit for bit. Serial worlds only.
+
+//- Stages 1-3: the installed assembly, unbonded, before the hole (the
+//  installation's world, the walls where it left them). Fills report's
+//  fields of those stages
+World installAssembly
+(
+    const GenesisParameters& params,
+    GenesisReport& report,
+    const GenesisLog& log = GenesisLog(),
+    const std::shared_ptr<Communicator>& comm = nullptr
+);
+
+//- Stages 4-5 on installAssembly's world (or readInstalled's): the hole
+//  and the bonds, with params' contact model, bonds, density and wall
+//  friction. Fills the rest of report; totalSeconds is packSeconds +
+//  installSeconds + the time of these stages
+World bondAssembly
+(
+    World installed,
+    const GenesisParameters& params,
+    GenesisReport& report,
+    const GenesisLog& log = GenesisLog(),
+    const std::shared_ptr<Communicator>& comm = nullptr
+);
+
+//- The parameters stages 1-3 depend on, one "name value" line each (the
+//  installation's effective contact model and integration), numbers to
+//  17 significant digits: two parameter sets give the same installed
+//  assembly when their keys are equal
+std::string installKey(const GenesisParameters& params);
+
+//- The installed-assembly file of a serial installAssembly world: its
+//  state (io::writeState's layout) and a group /genesis with the key of
+//  params (attribute "key") and report's stage 1-3 fields (attributes of
+//  the report's names). Written atomically as writeState writes. Throws
+//  std::invalid_argument for a decomposed world, io::StateFileError when
+//  the file cannot be written
+void writeInstalled
+(
+    const World& installed,
+    const GenesisParameters& params,
+    const GenesisReport& report,
+    const std::string& path
+);
+
+//- Read an installed-assembly file back for params: the world to give
+//  bondAssembly, with report's stage 1-3 fields as written. Throws
+//  io::StateFileError (naming the file and the dataset or attribute) for
+//  a missing or corrupt file or one without /genesis, and
+//  std::invalid_argument naming the file and the first parameter whose
+//  value differs when the file's key is not params'
+World readInstalled
+(
+    const std::string& path,
+    const GenesisParameters& params,
+    GenesisReport& report
 );
 
 // ---- measurements (also used by the tests) ----------------------------------
