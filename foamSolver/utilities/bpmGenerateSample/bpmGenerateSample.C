@@ -43,6 +43,19 @@ Description
     format of a serial run's. The same N gives the same sample; another N
     another sample of the same statistics (doc/utilities/bpmGenerateSample.md).
 
+    With -installed FILE the packing, the installation and the floater
+    rounds (stages 1-3) are shared between samples that differ only in
+    what comes after them: the bonds, the bonded sample's contact model
+    when the installation has its own (installModulus,
+    installStiffnessRatio), the density, the wall friction, the borehole
+    and the seed of the strengths (a study's samples, each with its own
+    calibrated micro-parameters). A FILE made with the same stage 1-3
+    parameters is read and only the bore and the bonds are made, the same
+    sample bit for bit as without it; a missing FILE is made (written
+    once the whole genesis has succeeded); a FILE made with other
+    parameters stops the run, naming the parameter (remove the file to
+    install again). Serial runs only.
+
 Usage
     \b bpmGenerateSample [OPTION]
 
@@ -52,6 +65,10 @@ Usage
 
       - \par -parallel
         Over the processes of mpirun (the case need not be decomposed)
+
+      - \par -installed \<file\>
+        The installed assembly (stages 1-3) to read, or to write when it
+        is missing; relative to the case directory (serial only)
 
     constant/demProperties: \c seed, \c sample (packing and genesis entries,
     see genesisDictionaryReaders.H), \c contact, \c bond, \c integration
@@ -74,6 +91,7 @@ Usage
 #include "dem/World.hpp"
 #include "dem/io/StateFile.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -135,6 +153,14 @@ int main(int argc, char *argv[])
     // written undecomposed, as a serial run does
     argList::noCheckProcessorDirectories();
     argList::noFunctionObjects();
+    argList::addOption
+    (
+        "installed",
+        "file",
+        "Read the packing, installation and floater rounds from this file"
+        " when it was made with the same parameters, else make them and"
+        " write it (relative to the case; serial only)"
+    );
 
     #include "setRootCase.H"
     #include "createTime.H"
@@ -177,6 +203,25 @@ int main(int argc, char *argv[])
     );
     const fileName reportDir(runTime.globalPath()/"postProcessing"/"sample");
 
+    fileName installedPath;
+    const bool shareInstalled = args.readIfPresent("installed", installedPath);
+    if (shareInstalled)
+    {
+        installedPath.expand();
+        if (!installedPath.isAbsolute())
+        {
+            installedPath = runTime.globalPath()/installedPath;
+        }
+        installedPath.clean();
+        if (Pstream::parRun())
+        {
+            FatalErrorInFunction
+                << "-installed " << installedPath << ": a serial run's"
+                << " option (the installed assembly of a parallel genesis"
+                << " is decomposed)" << exit(FatalError);
+        }
+    }
+
     // ---- genesis -----------------------------------------------------------
 
     dem::GenesisReport report;
@@ -189,16 +234,39 @@ int main(int argc, char *argv[])
             Info<< "Parallel: the packing, installation and floater rounds"
                 << " on " << Pstream::nProcs() << " processes" << nl << endl;
         }
-        const dem::World world = dem::generateSample
-        (
-            params,
-            report,
-            [](const std::string& line)
+        const dem::GenesisLog log = [](const std::string& line)
+        {
+            Info<< "DEM: " << line.c_str() << endl;
+        };
+        // -installed: the installed assembly read, or kept to be written
+        // with the sample
+        std::unique_ptr<dem::World> installed;
+        auto genesis = [&]() -> dem::World
+        {
+            if (!shareInstalled)
             {
-                Info<< "DEM: " << line.c_str() << endl;
-            },
-            bpm::demCommunicator()
-        );
+                return dem::generateSample
+                (
+                    params, report, log, bpm::demCommunicator()
+                );
+            }
+            if (isFile(installedPath))
+            {
+                Info<< "Installed assembly: reading "
+                    << runTime.relativePath(installedPath) << nl << endl;
+                return dem::bondAssembly
+                (
+                    dem::readInstalled(installedPath, params, report),
+                    params, report, log
+                );
+            }
+            installed.reset
+            (
+                new dem::World(dem::installAssembly(params, report, log))
+            );
+            return dem::bondAssembly(*installed, params, report, log);
+        };
+        const dem::World world = genesis();
 
         // ---- report --------------------------------------------------------
 
@@ -278,7 +346,13 @@ int main(int argc, char *argv[])
             {"packTime", report.packSeconds, "s", "wall-clock, packing"},
             {"installTime", report.installSeconds, "s",
                 "wall-clock, installation and floaters"},
-            {"totalTime", report.totalSeconds, "s", "wall-clock, genesis"},
+            {"bondTime", report.bondSeconds, "s",
+                "wall-clock, borehole and bonds"},
+            {"totalTime", report.totalSeconds, "s",
+                "wall-clock, genesis (pack + install + bond)"},
+            {"installedRead", scalar(report.installedRead), "-",
+                "1: packing and installation read (-installed; their"
+                " times the run's that made them)"},
         });
 
         Info<< nl << "Sample" << nl
@@ -302,8 +376,14 @@ int main(int argc, char *argv[])
             << " before; " << label(report.nGrown) << " grown, at most "
             << 100*report.maxGrowth << " %); " << label(report.nFloatingFinal)
             << " in the sample" << nl
-            << "    time                  " << report.totalSeconds << " s"
-            << nl << endl;
+            << "    time                  " << report.totalSeconds << " s";
+        if (report.installedRead)
+        {
+            Info<< " (packing and installation read from "
+                << runTime.relativePath(installedPath) << ": "
+                << report.bondSeconds << " s in this run)";
+        }
+        Info<< nl << endl;
 
         // ---- output: only now that everything succeeded --------------------
 
@@ -317,6 +397,12 @@ int main(int argc, char *argv[])
             writeReport(reportDir/"report.dat", runTime.globalPath(), rows);
         }
         Info<< "Wrote " << runTime.relativePath(statePath) << nl;
+        if (installed)
+        {
+            dem::writeInstalled(*installed, params, report, installedPath);
+            Info<< "Wrote " << runTime.relativePath(installedPath)
+                << " (the installed assembly)" << nl;
+        }
         Info<< "Wrote "
             << runTime.relativePath(reportDir/"report.dat") << nl << endl;
     }
