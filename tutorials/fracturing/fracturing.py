@@ -383,7 +383,10 @@ def microcrackSample(sampleDir):
     (<dir>/calibration: bpmCalibrate's results.dat) and {bonds, deleted,
     microcrackDUIxy (planar, nMaxXY levels), microcrackDUI (cube, nMax)}
     of its slab (<dir>/base: bpmMicrocracks' report and deleted bonds),
-    scale (Allrun -scale's N, <dir>/mode: 1 without); None before the
+    scale (Allrun -scale's N, <dir>/mode: 1 without), installedRead
+    (1: the slab's packing and installation read from the study's
+    installed assembly, bpmGenerateSample -installed; 0: made by it; -1:
+    a slab made before bpmGenerateSample reported it); None before the
     slab is made"""
     base = os.path.join(sampleDir, "base")
     out = os.path.join(base, "postProcessing/microcracks")
@@ -399,6 +402,8 @@ def microcrackSample(sampleDir):
                      skiprows=1, ndmin=2)
     run = Run(base)
     mode = open(os.path.join(sampleDir, "mode")).read().split()
+    genesis = {w[0]: float(w[1]) for w in
+               _rows(os.path.join(base, "postProcessing/sample/report.dat"))}
     return dict(
         scale=int(mode[2]) if mode[1:2] == ["-scale"] else 1,
         iterations=int(m.group(1)), converged=int(m.group(2)),
@@ -411,7 +416,7 @@ def microcrackSample(sampleDir):
         bonds=rep["bondsBefore"], deleted=rep["bondsDeleted"],
         microcrackDUIxy=run.planarDui(pts, "microcracksXY"),
         nMaxXY=run.planarNMax(), microcrackDUI=run.dui(pts, "microcracks"),
-        nMax=run.nMax())
+        nMax=run.nMax(), installedRead=int(genesis.get("installedRead", -1)))
 
 
 class Check(bpmCheck.Check):
