@@ -59,12 +59,6 @@ SharedSample& shared()
     return s;
 }
 
-} // namespace
-
-
-namespace
-{
-
 //- A 9 mm box with a 1 mm bore along x (~100 particles)
 GenesisParameters boredSample(std::uint64_t seed)
 {
